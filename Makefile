@@ -1,0 +1,132 @@
+# railvib -- vertical vibration of railway vehicles.
+#   make            build the program (build/railvib)
+#   make run        install missing packages, build, run the default study
+#   make test       install missing packages, build, run every test (TAP, prove)
+#   make check      test, then the suite under ASan+UBSan and under valgrind
+#   make bench      the benchmarks (per-operation costs)
+#   make install    PREFIX=/usr/local DESTDIR=
+#   SAN=1           build with AddressSanitizer and UndefinedBehaviorSanitizer
+
+PREFIX  ?= /usr/local
+DESTDIR ?=
+BINDIR   = $(PREFIX)/bin
+DATADIR  = $(PREFIX)/share/railvib
+MANDIR   = $(PREFIX)/share/man/man1
+
+# Debian packages the build, the tests and the plots need.
+DEB_PKGS = build-essential pkg-config liblua5.4-dev libreadline-dev \
+           libgsl-dev libcmocka-dev gnuplot-nox valgrind tmux mandoc perl
+
+CC      ?= cc
+PKGS     = lua5.4 gsl readline
+PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+CMOCKA_CFLAGS := $(shell pkg-config --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS   := $(shell pkg-config --libs cmocka 2>/dev/null)
+
+OPT     ?= -O2
+CFLAGS  ?= $(OPT) -g
+WARN     = -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
+           -Wmissing-prototypes -Werror=implicit-function-declaration
+ifeq ($(SAN),1)
+  BUILD  = build-san
+  CFLAGS = -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+           -fno-sanitize-recover=undefined
+  LDFLAGS += -fsanitize=address,undefined
+else
+  BUILD  = build
+endif
+ALL_CFLAGS = $(WARN) $(CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/core \
+             -DRV_LUADIR='"$(DATADIR)/lua"' $(PKG_CFLAGS)
+LIBS     = $(PKG_LIBS) -lm
+
+CORE_SRC = $(wildcard src/core/*.c)
+HOST_SRC = $(wildcard src/lua/*.c) $(wildcard src/repl/*.c)
+TEST_SRC = $(wildcard tests/core/*.c)
+CORE_OBJ = $(CORE_SRC:%.c=$(BUILD)/%.o)
+HOST_OBJ = $(HOST_SRC:%.c=$(BUILD)/%.o)
+TEST_OBJ = $(TEST_SRC:%.c=$(BUILD)/%.o)
+
+PROGRAM  = $(BUILD)/railvib
+CORELIB  = $(BUILD)/librailvib.a
+TESTBIN  = $(BUILD)/test_core
+BENCHBIN = $(BUILD)/bench
+
+.PHONY: all run test check check-san check-valgrind bench install uninstall \
+        deps clean lint
+
+all: $(PROGRAM)
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+$(CORELIB): $(CORE_OBJ)
+	$(AR) rcs $@ $^
+
+$(PROGRAM): $(HOST_OBJ) $(CORELIB)
+	$(CC) $(LDFLAGS) -o $@ $(HOST_OBJ) $(CORELIB) $(LIBS)
+
+$(TESTBIN): $(TEST_OBJ) $(CORELIB)
+	$(CC) $(LDFLAGS) -o $@ $(TEST_OBJ) $(CORELIB) $(CMOCKA_LIBS) $(LIBS)
+
+$(BUILD)/tests/core/%.o: ALL_CFLAGS += $(CMOCKA_CFLAGS)
+
+$(BENCHBIN): $(BUILD)/tests/bench/bench.o $(CORELIB)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS)
+
+# Install what is missing (apt-get; sudo when not root), or say what to install.
+deps:
+	@missing=""; for p in $(DEB_PKGS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "railvib: installing:$$missing"; \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=; elif command -v sudo >/dev/null; then SUDO=sudo; \
+	  else echo "railvib: please install as root: apt-get install$$missing" >&2; exit 1; fi; \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing || \
+	  { echo "railvib: could not install:$$missing" >&2; exit 1; }; \
+	fi
+
+run: deps
+	@$(MAKE) --no-print-directory all
+	./$(PROGRAM) scripts/default.lua
+
+test: deps
+	@$(MAKE) --no-print-directory $(PROGRAM) $(TESTBIN)
+	RAILVIB_BUILD=$(BUILD) prove -f tests/
+
+check: test
+	@$(MAKE) --no-print-directory check-san check-valgrind
+
+check-san:
+	@$(MAKE) --no-print-directory SAN=1 build-san/railvib build-san/test_core
+	RAILVIB_BUILD=build-san ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  RAILVIB_QUICK=1 prove -f tests/
+
+check-valgrind: $(PROGRAM) $(TESTBIN)
+	RAILVIB_BUILD=$(BUILD) RAILVIB_VALGRIND=1 RAILVIB_QUICK=1 prove -f tests/
+
+bench: $(BENCHBIN)
+	./$(BENCHBIN)
+
+install: $(PROGRAM)
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/lua/railvib \
+	  $(DESTDIR)$(DATADIR)/scripts $(DESTDIR)$(MANDIR)
+	install -m 755 $(PROGRAM) $(DESTDIR)$(BINDIR)/railvib
+	install -m 644 lua/railvib/*.lua $(DESTDIR)$(DATADIR)/lua/railvib/
+	install -m 644 scripts/*.lua $(DESTDIR)$(DATADIR)/scripts/
+	install -m 644 man/railvib.1 $(DESTDIR)$(MANDIR)/railvib.1
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/railvib $(DESTDIR)$(MANDIR)/railvib.1
+	rm -rf $(DESTDIR)$(DATADIR)
+
+lint:
+	mandoc -Tlint -W warning man/railvib.1
+
+clean:
+	rm -rf build build-san
+
+-include $(shell find build build-san -name '*.d' 2>/dev/null)

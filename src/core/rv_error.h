@@ -1,0 +1,36 @@
+/*
+** rv_error.h -- status codes and the error record of the railvib core.
+** Every core function that can fail returns an rv_status and, when given
+** an rv_error, fills it with a message naming what was wrong and what is
+** allowed.  The core never prints.
+*/
+#ifndef RV_ERROR_H
+#define RV_ERROR_H
+
+typedef enum rv_status {
+  RV_OK = 0,
+  RV_EINVAL,      /* a parameter or argument is out of its allowed range */
+  RV_ENAME,       /* an unknown parameter, case or point name */
+  RV_ENOMEM,      /* an allocation failed */
+  RV_ENUMERIC,    /* a numerical method failed (singular system, no convergence) */
+  RV_ECANCEL      /* a long computation was cancelled by its progress callback */
+} rv_status;
+
+#define RV_ERRMSG_MAX 256
+
+typedef struct rv_error {
+  rv_status code;
+  char msg[RV_ERRMSG_MAX];
+} rv_error;
+
+/* Record an error (printf-style) in e, if e is not NULL; returns code. */
+rv_status rv_seterr(rv_error *e, rv_status code, const char *fmt, ...)
+#if defined(__GNUC__)
+  __attribute__((format(printf, 3, 4)))
+#endif
+  ;
+
+/* A short English name of a status code. */
+const char *rv_strstatus(rv_status code);
+
+#endif

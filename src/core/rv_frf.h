@@ -1,0 +1,36 @@
+/*
+** rv_frf.h -- frequency responses to the track (MODEL.md sections 6-7).
+**
+** D(omega) = -omega^2 M + i omega C + K does not depend on speed, so the
+** response to each of the four wheelset inputs can be computed once per
+** frequency and combined with the speed-dependent phases later.
+*/
+#ifndef RV_FRF_H
+#define RV_FRF_H
+
+#include <complex.h>
+#include "rv_model.h"
+
+/* Q per unit track amplitude at omega and speed V (m/s), all seven
+** coordinates, by a general complex LU solve (GSL). */
+rv_status rv_frf_solve(const rv_model *m, double omega, double V,
+                       double complex Q[RV_NDOF], rv_error *e);
+
+/* The carbody coordinates (zc, thc, Tc) per unit displacement of each
+** wheelset j alone, with no phase: Qc[j][k].  Exploits the structure of D
+** (bogies couple only through the carbody); agrees with rv_frf_solve. */
+rv_status rv_frf_wheels(const rv_model *m, double omega,
+                        double complex Qc[4][3]);
+
+/* Acceleration FRF at carbody point x per unit track amplitude. */
+rv_status rv_frf_point(const rv_model *m, double omega, double V, double x,
+                       double complex *H, rv_error *e);
+/* The three carbody acceleration FRFs H_zc, H_thc, H_Tc. */
+rv_status rv_frf_carbody(const rv_model *m, double omega, double V,
+                         double complex H[3], rv_error *e);
+
+/* Named carbody points: "middle", "bogie1", "bogie2" -> x in m. */
+rv_status rv_point_named(const rv_model *m, const char *name, double *x,
+                         rv_error *e);
+
+#endif

@@ -1,0 +1,332 @@
+/*
+** rv_grid.c -- prepared quadrature grids for RMS and NMV.
+**
+** |H(x, w)|^2 = c0 + 2 Re sum_L A_L exp(i w T_L), where the four lags T_L
+** are 2ab/V, 2ac/V, 2(ac+ab)/V and 2(ac-ab)/V, and c0, A_L depend only on
+** the model and the point.  A grid keeps, per node, the carbody response to
+** each wheelset; per point it keeps c0 and A_L.  Nodes are composite
+** Gauss-Legendre panels of equal width, so exp(i w T) at the panel centres
+** follows by one complex rotation per panel and the node offsets are the
+** same in every panel.
+*/
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_integration.h>
+#include "rv_grid.h"
+#include "rv_frf.h"
+#include "rv_modes.h"
+#include "rv_comfort.h"
+#include "rv_math.h"
+
+#define NGL 16            /* Gauss-Legendre nodes per panel */
+#define MAXLEV 24         /* refinement levels kept */
+#define NPTCACHE 8        /* points cached per level */
+#define MAXNODES (1u << 18)
+#define NCOEF 9           /* c0, A1..A4 as (re, im) */
+/* Panel width at level 0, as a multiple of the smallest |Re s| of the modes
+** that reach the carbody (the half-power half-width of the sharpest peak),
+** and at most this many periods 2 pi / T_max of the slowest ripple.  With
+** 16 nodes a panel these keep the error near 1e-7 at every speed
+** (tests/core/test_grid.c checks 1e-6 against a refined grid). */
+#define RES_FACTOR 4.0
+#define RIP_FACTOR 2.0
+#define RESYNC 32         /* panels between exact phase evaluations */
+
+typedef struct ptcache {
+  double x;
+  double *c;              /* [node][NCOEF] */
+} ptcache;
+
+typedef struct level {
+  size_t npan, nnode;
+  double h;               /* panel width, rad/s */
+  double *om;             /* node frequencies */
+  double *wq;             /* quadrature weight / pi */
+  double *hab2;           /* |Hab|^2 */
+  double complex *qc;     /* [node][wheelset][zc, thc, Tc] */
+  ptcache pt[NPTCACHE];
+  int npt, next;
+} level;
+
+struct rv_prep {
+  rv_model m;
+  double wa, wb;          /* band, rad/s */
+  double h0;              /* level-0 panel width */
+  int refine;
+  double xg[NGL], wg[NGL];  /* GL nodes and weights on [-1, 1] */
+  level *lv[MAXLEV];
+};
+
+rv_status rv_band_check(double fmin, double fmax, rv_error *e) {
+  if (!(fmin >= 0 && rv_finite(fmin)))
+    return rv_seterr(e, RV_EINVAL, "band: fmin: expected a number >= 0 Hz, got %g", fmin);
+  if (!(fmax > fmin && fmax <= RV_FMAX_LIMIT))
+    return rv_seterr(e, RV_EINVAL, "band: fmax: expected fmin < fmax <= %g Hz (fmin = %g), got %g",
+                     RV_FMAX_LIMIT, fmin, fmax);
+  return RV_OK;
+}
+
+static void level_free(level *l) {
+  if (l == NULL) return;
+  for (int i = 0; i < l->npt; i++) free(l->pt[i].c);
+  free(l->om); free(l->wq); free(l->hab2); free(l->qc);
+  free(l);
+}
+
+void rv_prep_free(rv_prep *pp) {
+  if (pp == NULL) return;
+  for (int i = 0; i < MAXLEV; i++) level_free(pp->lv[i]);
+  free(pp);
+}
+
+const rv_model *rv_prep_model(const rv_prep *pp) { return &pp->m; }
+
+/* The sharpest resonance that reaches the carbody sets the base panel. */
+static rv_status base_width(rv_prep *pp, rv_error *e) {
+  rv_modes ms;
+  rv_status st;
+  double band = pp->wb - pp->wa, hmin = band / 64;
+  if ((st = rv_modes_compute(&pp->m, &ms, e)) != RV_OK) return st;
+  for (int k = 0; k < ms.n; k++) {
+    const rv_mode *md = &ms.mode[k];
+    double w = 2 * RV_PI * md->f, body = md->energy[RV_ZC] + md->energy[RV_THC] + md->energy[RV_TC];
+    if (body < 1e-12 || w < pp->wa - band || w > pp->wb + band) continue;
+    if (-creal(md->s) <= 1e-12 * w && w >= pp->wa && w <= pp->wb)
+      return rv_seterr(e, RV_EINVAL,
+                       "mode '%s' at %.4g Hz has no damping, so RMS and NMV diverge; "
+                       "give it damping (cmc, css, cps > 0)", md->name, md->f);
+    if (RES_FACTOR * -creal(md->s) < hmin) hmin = RES_FACTOR * -creal(md->s);
+  }
+  pp->h0 = hmin;
+  return RV_OK;
+}
+
+rv_status rv_prep_new(rv_prep **out, const rv_model *m, double fmin, double fmax,
+                      int refine, rv_error *e) {
+  rv_prep *pp;
+  rv_status st;
+  gsl_integration_glfixed_table *t;
+  *out = NULL;
+  rv_gsl_quiet();
+  if ((st = rv_band_check(fmin, fmax, e)) != RV_OK) return st;
+  if (refine < 0 || refine > 8)
+    return rv_seterr(e, RV_EINVAL, "refine: expected 0..8, got %d", refine);
+  if ((st = rv_params_check(&m->p, e)) != RV_OK) return st;
+  pp = calloc(1, sizeof *pp);
+  if (pp == NULL) return rv_seterr(e, RV_ENOMEM, "grid: out of memory");
+  pp->m = *m;
+  pp->wa = 2 * RV_PI * fmin;
+  pp->wb = 2 * RV_PI * fmax;
+  pp->refine = refine;
+  t = gsl_integration_glfixed_table_alloc(NGL);
+  if (t == NULL) { rv_prep_free(pp); return rv_seterr(e, RV_ENOMEM, "grid: out of memory"); }
+  for (int i = 0; i < NGL; i++)
+    gsl_integration_glfixed_point(-1, 1, (size_t)i, &pp->xg[i], &pp->wg[i], t);
+  gsl_integration_glfixed_table_free(t);
+  if ((st = base_width(pp, e)) != RV_OK) { rv_prep_free(pp); return st; }
+  *out = pp;
+  return RV_OK;
+}
+
+/* The level an evaluation at speed V needs: panels no wider than the
+** ripple period of the longest lag allows. */
+static int level_for(const rv_prep *pp, double V) {
+  double tmax = 2 * (pp->m.p.ac + pp->m.p.ab) / V;
+  double hrip = RIP_FACTOR * 2 * RV_PI / tmax, h = pp->h0;
+  int L = 0;
+  while (h > hrip && L < MAXLEV - 1) { h /= 2; L++; }
+  L += pp->refine;
+  return L < MAXLEV ? L : MAXLEV - 1;
+}
+
+static size_t panels_at(const rv_prep *pp, int L) {
+  double n = ceil((pp->wb - pp->wa) / pp->h0 * ldexp(1.0, L) - 1e-9);
+  return n < 1 ? 1 : (size_t)n;
+}
+
+size_t rv_prep_nodes(const rv_prep *pp, double kmh) {
+  return panels_at(pp, level_for(pp, RV_KMH(kmh))) * NGL;
+}
+
+static rv_status build_level(rv_prep *pp, int L, rv_error *e) {
+  level *l;
+  size_t npan = panels_at(pp, L), n = npan * NGL;
+  if (n > MAXNODES)
+    return rv_seterr(e, RV_EINVAL,
+                     "grid: %zu frequency nodes would be needed (at most %u): "
+                     "raise the speed or narrow the band", n, MAXNODES);
+  l = calloc(1, sizeof *l);
+  if (l == NULL) return rv_seterr(e, RV_ENOMEM, "grid: out of memory");
+  l->npan = npan;
+  l->nnode = n;
+  l->h = (pp->wb - pp->wa) / (double)npan;
+  l->om = malloc(n * sizeof *l->om);
+  l->wq = malloc(n * sizeof *l->wq);
+  l->hab2 = malloc(n * sizeof *l->hab2);
+  l->qc = malloc(n * 12 * sizeof *l->qc);
+  if (!l->om || !l->wq || !l->hab2 || !l->qc) {
+    level_free(l);
+    return rv_seterr(e, RV_ENOMEM, "grid: out of memory for %zu nodes", n);
+  }
+  for (size_t p = 0; p < npan; p++) {
+    double c = pp->wa + ((double)p + 0.5) * l->h;
+    for (int i = 0; i < NGL; i++) {
+      size_t k = p * NGL + (size_t)i;
+      double w = c + 0.5 * l->h * pp->xg[i];
+      l->om[k] = w;
+      l->wq[k] = 0.5 * l->h * pp->wg[i] / RV_PI;
+      l->hab2[k] = rv_filter_hab2(w);
+      if (rv_frf_wheels(&pp->m, w, (double complex (*)[3])(l->qc + 12 * k)) != RV_OK) {
+        level_free(l);
+        return rv_seterr(e, RV_ENUMERIC, "grid: the dynamic stiffness is singular at %g Hz",
+                         w / (2 * RV_PI));
+      }
+    }
+  }
+  pp->lv[L] = l;
+  return RV_OK;
+}
+
+static const double *point_coef(const rv_prep *pp, level *l, double x, rv_error *e) {
+  ptcache *pc;
+  double d = pp->m.p.lc / 2 - x, X = rv_model_X(&pp->m, x);
+  for (int i = 0; i < l->npt; i++)
+    if (l->pt[i].x == x) return l->pt[i].c;
+  if (l->npt < NPTCACHE) {
+    pc = &l->pt[l->npt++];
+    pc->c = NULL;
+  } else {
+    pc = &l->pt[l->next];
+    l->next = (l->next + 1) % NPTCACHE;
+  }
+  if (pc->c == NULL && (pc->c = malloc(l->nnode * NCOEF * sizeof *pc->c)) == NULL) {
+    l->npt--;
+    rv_seterr(e, RV_ENOMEM, "grid: out of memory");
+    return NULL;
+  }
+  pc->x = x;
+  for (size_t k = 0; k < l->nnode; k++) {
+    const double complex *q = l->qc + 12 * k;
+    double w2 = l->om[k] * l->om[k], *c = pc->c + NCOEF * k;
+    double complex P[4], a1, a2, a3, a4;
+    for (int j = 0; j < 4; j++)
+      P[j] = -w2 * (q[3 * j] + d * q[3 * j + 1] + X * q[3 * j + 2]);
+    a1 = P[0] * conj(P[1]) + P[2] * conj(P[3]);
+    a2 = P[0] * conj(P[2]) + P[1] * conj(P[3]);
+    a3 = P[0] * conj(P[3]);
+    a4 = P[1] * conj(P[2]);
+    c[0] = 0;
+    for (int j = 0; j < 4; j++) c[0] += creal(P[j] * conj(P[j]));
+    c[1] = creal(a1); c[2] = cimag(a1);
+    c[3] = creal(a2); c[4] = cimag(a2);
+    c[5] = creal(a3); c[6] = cimag(a3);
+    c[7] = creal(a4); c[8] = cimag(a4);
+  }
+  return pc->c;
+}
+
+/* The inner loop: one speed, up to NPTCACHE points, sums of G |H|^2 and of
+** G |Hab H|^2 over the nodes. */
+static void accumulate(const rv_prep *pp, const level *l, double V, const rv_track *t,
+                       size_t npts, const double *const *coef, double *srms, double *snmv) {
+  double Tab = 2 * pp->m.p.ab / V, Tac = 2 * pp->m.p.ac / V;
+  double complex uab[NGL], uac[NGL], rab, rac, zab = 0, zac = 0;
+  double gA = t->A * t->Oc * t->Oc * V * V * V, vc2 = V * t->Oc * V * t->Oc;
+  double vr2 = V * t->Or * V * t->Or;
+  for (int i = 0; i < NGL; i++) {
+    double dw = 0.5 * l->h * pp->xg[i];
+    uab[i] = cexp(I * dw * Tab);
+    uac[i] = cexp(I * dw * Tac);
+  }
+  rab = cexp(I * l->h * Tab);
+  rac = cexp(I * l->h * Tac);
+  for (size_t j = 0; j < npts; j++) srms[j] = snmv[j] = 0;
+  for (size_t p = 0; p < l->npan; p++) {
+    if (p % RESYNC == 0) {
+      double c = pp->wa + ((double)p + 0.5) * l->h;
+      zab = cexp(I * c * Tab);
+      zac = cexp(I * c * Tac);
+    } else {
+      zab *= rab;
+      zac *= rac;
+    }
+    for (int i = 0; i < NGL; i++) {
+      /* real arithmetic: C's complex product checks for NaN on every call */
+      size_t k = p * NGL + (size_t)i;
+      double ar = creal(zab), ai = cimag(zab), br = creal(zac), bi = cimag(zac);
+      double ur = creal(uab[i]), ui = cimag(uab[i]), vr = creal(uac[i]), vi = cimag(uac[i]);
+      double r1 = ar * ur - ai * ui, i1 = ar * ui + ai * ur;
+      double r2 = br * vr - bi * vi, i2 = br * vi + bi * vr;
+      double r3 = r2 * r1 - i2 * i1, i3 = r2 * i1 + i2 * r1;
+      double r4 = r2 * r1 + i2 * i1, i4 = i2 * r1 - r2 * i1;
+      double w2 = l->om[k] * l->om[k];
+      double wg = l->wq[k] * gA / ((w2 + vc2) * (w2 + vr2));
+      double wn = wg * l->hab2[k];
+      for (size_t j = 0; j < npts; j++) {
+        const double *c = coef[j] + NCOEF * k;
+        double h2 = c[0] + 2 * (c[1] * r1 - c[2] * i1 + c[3] * r2 - c[4] * i2 +
+                                c[5] * r3 - c[6] * i3 + c[7] * r4 - c[8] * i4);
+        srms[j] += wg * h2;
+        snmv[j] += wn * h2;
+      }
+    }
+  }
+}
+
+static rv_status eval_chunk(rv_prep *pp, double kmh, const rv_track *t, size_t npts,
+                            const double *x, double *rms, double *nmv, rv_error *e) {
+  const double *coef[NPTCACHE];
+  double srms[NPTCACHE], snmv[NPTCACHE], V = RV_KMH(kmh);
+  int L = level_for(pp, V);
+  rv_status st;
+  level *l;
+  if (pp->lv[L] == NULL && (st = build_level(pp, L, e)) != RV_OK) return st;
+  l = pp->lv[L];
+  for (size_t j = 0; j < npts; j++) {
+    /* a cached point may be evicted by a later one in this chunk: fetch
+    ** all first, and the chunk is never larger than the cache */
+    if ((coef[j] = point_coef(pp, l, x[j], e)) == NULL) return RV_ENOMEM;
+  }
+  accumulate(pp, l, V, t, npts, coef, srms, snmv);
+  for (size_t j = 0; j < npts; j++) {
+    if (!rv_finite(srms[j]) || !rv_finite(snmv[j]) || srms[j] < 0 || snmv[j] < 0)
+      return rv_seterr(e, RV_ENUMERIC,
+                       "rms/nmv: the integral is not finite at %g km/h, x = %g m", kmh, x[j]);
+    if (rms) rms[j] = sqrt(srms[j]);
+    if (nmv) nmv[j] = 6 * RV_Z95 * sqrt(snmv[j]);
+  }
+  return RV_OK;
+}
+
+rv_status rv_prep_eval(rv_prep *pp, double kmh, const rv_track *t, size_t npts,
+                       const double *x, double *rms, double *nmv, rv_error *e) {
+  rv_status st;
+  if ((st = rv_speed_check(kmh, e)) != RV_OK) return st;
+  if ((st = rv_track_check(t, e)) != RV_OK) return st;
+  for (size_t j = 0; j < npts; j++)
+    if ((st = rv_model_check_x(&pp->m, x[j], e)) != RV_OK) return st;
+  /* distinct points beyond the cache size go in chunks */
+  for (size_t j = 0; j < npts; j += NPTCACHE / 2) {
+    size_t n = npts - j < NPTCACHE / 2 ? npts - j : NPTCACHE / 2;
+    if ((st = eval_chunk(pp, kmh, t, n, x + j, rms ? rms + j : NULL,
+                         nmv ? nmv + j : NULL, e)) != RV_OK)
+      return st;
+  }
+  return RV_OK;
+}
+
+rv_status rv_prep_sweep(rv_prep *pp, const double *kmh, size_t ns, const rv_track *t,
+                        size_t npts, const double *x, double *rms, double *nmv,
+                        rv_progress cb, void *ud, rv_error *e) {
+  rv_status st;
+  for (size_t i = 0; i < ns; i++) {
+    if (cb && cb(ud, (double)i / (double)ns))
+      return rv_seterr(e, RV_ECANCEL, "interrupted");
+    if ((st = rv_prep_eval(pp, kmh[i], t, npts, x, rms ? rms + i * npts : NULL,
+                           nmv ? nmv + i * npts : NULL, e)) != RV_OK)
+      return st;
+  }
+  if (cb) cb(ud, 1.0);
+  return RV_OK;
+}

@@ -1,0 +1,50 @@
+/*
+** rv_grid.h -- RMS and NMV by quadrature over a prepared frequency grid.
+**
+** A prepared grid holds, for one model and one band, the carbody response
+** to each wheelset on composite Gauss-Legendre nodes.  Evaluating a speed
+** then costs only the phase arithmetic: the speed-dependent geometric
+** filtering appears as four oscillating factors exp(i omega T) whose lags
+** T grow as the speed drops, and the grid is refined by levels (halving
+** the panel width) to follow them; levels are built on first use and kept.
+*/
+#ifndef RV_GRID_H
+#define RV_GRID_H
+
+#include <stddef.h>
+#include "rv_model.h"
+#include "rv_track.h"
+
+typedef struct rv_prep rv_prep;
+
+#define RV_FMAX_LIMIT 500.0      /* Hz: upper bound on a band's fmax */
+
+/* Check a band [fmin, fmax] in Hz. */
+rv_status rv_band_check(double fmin, double fmax, rv_error *e);
+
+/* Prepare a model for the band [fmin, fmax] Hz.  refine >= 0 adds that many
+** levels of refinement to every evaluation (for convergence checks). */
+rv_status rv_prep_new(rv_prep **out, const rv_model *m, double fmin,
+                      double fmax, int refine, rv_error *e);
+void rv_prep_free(rv_prep *pp);
+const rv_model *rv_prep_model(const rv_prep *pp);
+
+/* RMS (m/s^2) and NMV at npts carbody points x[] for one speed in km/h;
+** rms or nmv may be NULL. */
+rv_status rv_prep_eval(rv_prep *pp, double kmh, const rv_track *t,
+                       size_t npts, const double *x, double *rms,
+                       double *nmv, rv_error *e);
+
+/* The number of quadrature nodes an evaluation at kmh uses. */
+size_t rv_prep_nodes(const rv_prep *pp, double kmh);
+
+/* Progress: called with the fraction done; a non-zero return cancels. */
+typedef int (*rv_progress)(void *ud, double done);
+
+/* rv_prep_eval over ns speeds; results are [speed][point]. */
+rv_status rv_prep_sweep(rv_prep *pp, const double *kmh, size_t ns,
+                        const rv_track *t, size_t npts, const double *x,
+                        double *rms, double *nmv, rv_progress cb, void *ud,
+                        rv_error *e);
+
+#endif

@@ -1,0 +1,176 @@
+/*
+** rv_modes.c -- damped and undamped modes, and their names.
+*/
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_matrix.h>
+#include "rv_modes.h"
+#include "rv_math.h"
+
+#define N RV_NDOF
+#define N2 (2 * RV_NDOF)
+
+/* Undamped: K phi = w^2 M phi, a symmetric-definite problem. */
+static rv_status undamped(const rv_model *m, rv_modes *out, rv_error *e) {
+  gsl_matrix *K = gsl_matrix_alloc(N, N), *M = gsl_matrix_calloc(N, N);
+  gsl_matrix *V = gsl_matrix_alloc(N, N);
+  gsl_vector *w2 = gsl_vector_alloc(N);
+  gsl_eigen_gensymmv_workspace *ws = gsl_eigen_gensymmv_alloc(N);
+  rv_status st = RV_OK;
+  if (!K || !M || !V || !w2 || !ws) {
+    st = rv_seterr(e, RV_ENOMEM, "modes: out of memory");
+    goto done;
+  }
+  for (int i = 0; i < N; i++) {
+    gsl_matrix_set(M, i, i, m->M[i]);
+    for (int j = 0; j < N; j++) gsl_matrix_set(K, i, j, m->K[i][j]);
+  }
+  if (gsl_eigen_gensymmv(K, M, w2, V, ws) != GSL_SUCCESS) {
+    st = rv_seterr(e, RV_ENUMERIC, "modes: the undamped eigenproblem did not converge");
+    goto done;
+  }
+  gsl_eigen_gensymmv_sort(w2, V, GSL_EIGEN_SORT_VAL_ASC);
+  for (int k = 0; k < N; k++) {
+    double l = gsl_vector_get(w2, k), big = 0;
+    out->f_undamped[k] = l > 0 ? sqrt(l) / (2 * RV_PI) : 0;
+    for (int i = 0; i < N; i++)
+      if (fabs(gsl_matrix_get(V, i, k)) > fabs(big)) big = gsl_matrix_get(V, i, k);
+    for (int i = 0; i < N; i++)
+      out->shape_undamped[k][i] = big != 0 ? gsl_matrix_get(V, i, k) / big : 0;
+  }
+done:
+  gsl_eigen_gensymmv_free(ws);
+  gsl_vector_free(w2);
+  gsl_matrix_free(V);
+  gsl_matrix_free(M);
+  gsl_matrix_free(K);
+  return st;
+}
+
+/* Name a mode after the coordinate group holding most kinetic energy. */
+static void name_mode(rv_mode *md) {
+  const double *E = md->energy;
+  double g[5] = {E[RV_ZC], E[RV_THC], E[RV_TC], E[RV_ZB1] + E[RV_ZB2],
+                 E[RV_THB1] + E[RV_THB2]};
+  static const char *const base[5] = {"carbody bounce", "carbody pitch",
+                                      "carbody bending", "bogie bounce", "bogie pitch"};
+  int k = 0;
+  for (int i = 1; i < 5; i++)
+    if (g[i] > g[k]) k = i;
+  if (k >= 3) {
+    int a = k == 3 ? RV_ZB1 : RV_THB1, b = k == 3 ? RV_ZB2 : RV_THB2;
+    const char *bog = k == 3 ? "bounce" : "pitch";
+    if (E[a] < 0.1 * g[k])
+      snprintf(md->name, sizeof md->name, "bogie 2 %s", bog);
+    else if (E[b] < 0.1 * g[k])
+      snprintf(md->name, sizeof md->name, "bogie 1 %s", bog);
+    else {
+      double c = creal(md->shape[a] * conj(md->shape[b]));
+      snprintf(md->name, sizeof md->name, "bogie %s, %s", bog,
+               c >= 0 ? "in phase" : "out of phase");
+    }
+  } else {
+    snprintf(md->name, sizeof md->name, "%s", base[k]);
+  }
+}
+
+/* Mass-weighted modal assurance between an undamped and a damped shape. */
+static double mac(const rv_model *m, const double *u, const double complex *d) {
+  double complex c = 0;
+  double nu = 0, nd = 0;
+  for (int i = 0; i < N; i++) {
+    c += m->M[i] * u[i] * d[i];
+    nu += m->M[i] * u[i] * u[i];
+    nd += m->M[i] * creal(d[i] * conj(d[i]));
+  }
+  return nu > 0 && nd > 0 ? creal(c * conj(c)) / (nu * nd) : 0;
+}
+
+static void fill_mode(const rv_model *m, const rv_modes *ms, rv_mode *md,
+                      double complex s, const gsl_vector_complex_view col) {
+  double complex big = 0;
+  double tot = 0, best = -1;
+  md->s = s;
+  md->f = cabs(s) / (2 * RV_PI);
+  md->zeta = cabs(s) > 0 ? -creal(s) / cabs(s) : 0;
+  for (int i = 0; i < N; i++) {
+    gsl_complex z = gsl_vector_complex_get(&col.vector, i);
+    md->shape[i] = GSL_REAL(z) + I * GSL_IMAG(z);
+    if (cabs(md->shape[i]) > cabs(big)) big = md->shape[i];
+  }
+  for (int i = 0; i < N; i++) {
+    if (big != 0) md->shape[i] /= big;
+    md->energy[i] = m->M[i] * creal(md->shape[i] * conj(md->shape[i]));
+    tot += md->energy[i];
+  }
+  for (int i = 0; i < N; i++) md->energy[i] = tot > 0 ? md->energy[i] / tot : 0;
+  for (int k = 0; k < N; k++) {
+    double c = mac(m, ms->shape_undamped[k], md->shape);
+    if (c > best) { best = c; md->f_undamped = ms->f_undamped[k]; }
+  }
+  name_mode(md);
+}
+
+static int by_f(const void *a, const void *b) {
+  double fa = ((const rv_mode *)a)->f, fb = ((const rv_mode *)b)->f;
+  return (fa > fb) - (fa < fb);
+}
+
+rv_status rv_modes_compute(const rv_model *m, rv_modes *out, rv_error *e) {
+  gsl_matrix *A;
+  gsl_vector_complex *ev;
+  gsl_matrix_complex *evec;
+  gsl_eigen_nonsymmv_workspace *ws;
+  rv_status st;
+  rv_gsl_quiet();
+  memset(out, 0, sizeof *out);
+  if ((st = undamped(m, out, e)) != RV_OK) return st;
+  A = gsl_matrix_calloc(N2, N2);
+  ev = gsl_vector_complex_alloc(N2);
+  evec = gsl_matrix_complex_alloc(N2, N2);
+  ws = gsl_eigen_nonsymmv_alloc(N2);
+  if (!A || !ev || !evec || !ws) {
+    st = rv_seterr(e, RV_ENOMEM, "modes: out of memory");
+    goto done;
+  }
+  /* first-order form: d/dt [q; v] = [0 I; -M^-1 K  -M^-1 C] [q; v] */
+  for (int i = 0; i < N; i++) {
+    gsl_matrix_set(A, i, N + i, 1.0);
+    for (int j = 0; j < N; j++) {
+      gsl_matrix_set(A, N + i, j, -m->K[i][j] / m->M[i]);
+      gsl_matrix_set(A, N + i, N + j, -m->C[i][j] / m->M[i]);
+    }
+  }
+  if (gsl_eigen_nonsymmv(A, ev, evec, ws) != GSL_SUCCESS) {
+    st = rv_seterr(e, RV_ENUMERIC, "modes: the damped eigenproblem did not converge");
+    goto done;
+  }
+  for (int k = 0; k < N2; k++) {
+    gsl_complex z = gsl_vector_complex_get(ev, k);
+    double complex s = GSL_REAL(z) + I * GSL_IMAG(z);
+    /* one of each complex pair; real (overdamped) roots one each */
+    if (cimag(s) < -1e-9 * cabs(s)) continue;
+    if (fabs(cimag(s)) <= 1e-9 * cabs(s)) s = creal(s);
+    if (out->n >= N2) break;
+    fill_mode(m, out, &out->mode[out->n++], s,
+              gsl_matrix_complex_subcolumn(evec, k, 0, N));
+  }
+  qsort(out->mode, (size_t)out->n, sizeof out->mode[0], by_f);
+  st = RV_OK;
+done:
+  gsl_eigen_nonsymmv_free(ws);
+  gsl_matrix_complex_free(evec);
+  gsl_vector_complex_free(ev);
+  gsl_matrix_free(A);
+  return st;
+}
+
+int rv_modes_nearest(const rv_modes *ms, double f) {
+  int best = -1;
+  for (int k = 0; k < ms->n; k++)
+    if (best < 0 || fabs(ms->mode[k].f - f) < fabs(ms->mode[best].f - f)) best = k;
+  return best;
+}

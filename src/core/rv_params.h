@@ -1,0 +1,74 @@
+/*
+** rv_params.h -- the vehicle's parameters, their one table of documentation,
+** and the traction-rod case.
+**
+** The table (rv_param_info) is the single source of every parameter's
+** symbol, unit and meaning: the help system, the man page and the README
+** are generated from or checked against it.  Values are SI.
+*/
+#ifndef RV_PARAMS_H
+#define RV_PARAMS_H
+
+#include <stddef.h>
+#include "rv_error.h"
+
+typedef enum rv_case {
+  RV_CASE_NONE = 0,     /* no traction rod: ktr = ctr = 0 in the matrices */
+  RV_CASE_DAMPED,       /* rod with stiffness ktr and damping ctr */
+  RV_CASE_UNDAMPED      /* rod as a spring only: ktr, ctr = 0 */
+} rv_case;
+
+#define RV_NCASES 3
+
+/* The independent parameters.  fc and cmc are stored; EI and zeta_c are
+** derived from them and setting either updates fc or cmc. */
+typedef struct rv_params {
+  double mc, Jc, lc, ac, mb, Jb, ab;
+  double fc, cmc;
+  double kps, cps, kss, css, ktr, ctr;
+  double hc, hb;
+  rv_case rodcase;
+} rv_params;
+
+typedef enum rv_param_kind {
+  RV_PK_STORED,         /* a field of rv_params */
+  RV_PK_SETTABLE,       /* derived, and setting it changes a stored field */
+  RV_PK_DERIVED         /* derived, read only */
+} rv_param_kind;
+
+typedef struct rv_param_info {
+  const char *name;     /* the name used in scripts: "ktr" */
+  const char *symbol;   /* as typeset in the paper: "k_tr" */
+  const char *unit;     /* SI unit: "N/m" */
+  const char *meaning;  /* one line */
+  rv_param_kind kind;
+  double deflt;         /* the paper's Table 1 value (stored ones only) */
+  const char *range;    /* the allowed range, in words: "> 0" */
+} rv_param_info;
+
+/* The table, in display order; *n receives its length. */
+const rv_param_info *rv_param_table(size_t *n);
+/* The entry for a name, or NULL. */
+const rv_param_info *rv_param_find(const char *name);
+
+/* The paper's reference vehicle, case "damped". */
+void rv_params_default(rv_params *p);
+
+/* Read a parameter (stored or derived) by name. */
+rv_status rv_param_get(const rv_params *p, const char *name, double *v,
+                       rv_error *e);
+/* Set a parameter by name and validate the whole set; on error *p is left
+** unchanged. */
+rv_status rv_param_set(rv_params *p, const char *name, double v, rv_error *e);
+/* Validate a whole set (ranges and the geometric constraints). */
+rv_status rv_params_check(const rv_params *p, rv_error *e);
+
+/* Case names: "none", "damped", "undamped". */
+const char *rv_case_name(rv_case c);
+rv_status rv_case_parse(const char *s, rv_case *c, rv_error *e);
+
+/* The rod's stiffness and damping as they enter the matrices for the case. */
+double rv_ktr_eff(const rv_params *p);
+double rv_ctr_eff(const rv_params *p);
+
+#endif

@@ -1,0 +1,83 @@
+/*
+** rv_spectrum.c -- acceleration PSD at a carbody point, and its peaks.
+*/
+#include <math.h>
+#include <gsl/gsl_min.h>
+#include "rv_spectrum.h"
+#include "rv_frf.h"
+#include "rv_math.h"
+
+rv_status rv_response_init(rv_response *r, const rv_model *m, double kmh,
+                           const rv_track *t, double x, rv_error *e) {
+  rv_status st;
+  if ((st = rv_params_check(&m->p, e)) != RV_OK) return st;
+  if ((st = rv_speed_check(kmh, e)) != RV_OK) return st;
+  if ((st = rv_track_check(t, e)) != RV_OK) return st;
+  if ((st = rv_model_check_x(m, x, e)) != RV_OK) return st;
+  r->m = *m;
+  r->V = RV_KMH(kmh);
+  r->track = *t;
+  r->x = x;
+  return RV_OK;
+}
+
+double rv_response_psd(const rv_response *r, double omega) {
+  double complex Qc[4][3], H = 0;
+  double tau[4], d = r->m.p.lc / 2 - r->x, X = rv_model_X(&r->m, r->x);
+  if (rv_frf_wheels(&r->m, omega, Qc) != RV_OK) return NAN;
+  rv_model_delays(&r->m, r->V, tau);
+  for (int j = 0; j < 4; j++)
+    H += (Qc[j][0] + d * Qc[j][1] + X * Qc[j][2]) * cexp(I * omega * tau[j]);
+  H *= -omega * omega;
+  return rv_track_psd(&r->track, omega, r->V) * creal(H * conj(H));
+}
+
+void rv_response_psd_grid(const rv_response *r, const double *omega, size_t n,
+                          double *psd) {
+  for (size_t i = 0; i < n; i++) psd[i] = rv_response_psd(r, omega[i]);
+}
+
+static double negpsd(double w, void *ud) { return -rv_response_psd(ud, w); }
+
+/* Brent's method inside the bracket the samples give. */
+static double refine(const rv_response *r, double a, double m, double b, double *fm) {
+  gsl_min_fminimizer *s = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  gsl_function F;
+  double best = m;
+  F.function = negpsd;
+  F.params = (void *)r;
+  if (s != NULL && gsl_min_fminimizer_set(s, &F, m, a, b) == GSL_SUCCESS) {
+    for (int it = 0; it < 100; it++) {
+      if (gsl_min_fminimizer_iterate(s) != GSL_SUCCESS) break;
+      best = gsl_min_fminimizer_x_minimum(s);
+      if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(s),
+                                gsl_min_fminimizer_x_upper(s), 1e-12, 1e-10) == GSL_SUCCESS)
+        break;
+    }
+  }
+  gsl_min_fminimizer_free(s);
+  *fm = rv_response_psd(r, best);
+  return best;
+}
+
+rv_status rv_response_peaks(const rv_response *r, const rv_modes *ms,
+                            const double *omega, const double *psd, size_t n,
+                            rv_peak *out, size_t max, size_t *np, rv_error *e) {
+  size_t k = 0;
+  rv_gsl_quiet();
+  for (size_t i = 1; i + 1 < n; i++) {
+    if (!(omega[i - 1] < omega[i] && omega[i] < omega[i + 1]))
+      return rv_seterr(e, RV_EINVAL, "peaks: frequencies must be strictly ascending (at index %zu)", i);
+    if (!(psd[i] > psd[i - 1] && psd[i] > psd[i + 1])) continue;
+    if (k < max) {
+      double h, w = refine(r, omega[i - 1], omega[i], omega[i + 1], &h);
+      if (!(h >= psd[i])) { w = omega[i]; h = psd[i]; }
+      out[k].omega = w;
+      out[k].psd = h;
+      out[k].mode = ms ? rv_modes_nearest(ms, w / (2 * RV_PI)) : -1;
+    }
+    k++;
+  }
+  *np = k;
+  return RV_OK;
+}

@@ -1,0 +1,45 @@
+/*
+** rv_spectrum.h -- the carbody acceleration PSD at a point and its peaks
+** (MODEL.md sections 7-8).
+*/
+#ifndef RV_SPECTRUM_H
+#define RV_SPECTRUM_H
+
+#include <stddef.h>
+#include "rv_model.h"
+#include "rv_track.h"
+#include "rv_modes.h"
+
+/* What a spectrum is of: vehicle, speed, track and point. */
+typedef struct rv_response {
+  rv_model m;
+  double V;         /* m/s */
+  rv_track track;
+  double x;         /* m along the carbody */
+} rv_response;
+
+rv_status rv_response_init(rv_response *r, const rv_model *m, double kmh,
+                           const rv_track *t, double x, rv_error *e);
+
+/* Gc(x, omega) = G(omega) |H(x, omega)|^2, (m/s^2)^2 s / rad. */
+double rv_response_psd(const rv_response *r, double omega);
+
+/* Fill psd[i] = Gc at omega[i] for n frequencies. */
+void rv_response_psd_grid(const rv_response *r, const double *omega,
+                          size_t n, double *psd);
+
+typedef struct rv_peak {
+  double omega;     /* refined position, rad/s */
+  double psd;       /* height there */
+  int mode;         /* index of the nearest damped mode, or -1 */
+} rv_peak;
+
+/* Local maxima of a sampled PSD (omega[], psd[] ascending), each refined
+** by Brent's method on the continuous Gc; nearest mode from ms (may be
+** NULL).  Writes at most max peaks, *np receives how many there are. */
+rv_status rv_response_peaks(const rv_response *r, const rv_modes *ms,
+                            const double *omega, const double *psd,
+                            size_t n, rv_peak *out, size_t max, size_t *np,
+                            rv_error *e);
+
+#endif

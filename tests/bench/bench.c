@@ -1,0 +1,172 @@
+/*
+** bench.c -- per-operation costs of the core (make bench).
+** Prints the machine, then the median of several timed repetitions of each
+** operation.  Speed claims in the docs come from here, never from tests.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <gsl/gsl_linalg.h>
+#include "railvib.h"
+
+#define REPS 7
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static void machine(void) {
+  char line[256], model[256] = "unknown";
+  FILE *f = fopen("/proc/cpuinfo", "r");
+  int ncpu = 0;
+  if (f) {
+    while (fgets(line, sizeof line, f)) {
+      if (strncmp(line, "model name", 10) == 0) {
+        char *c = strchr(line, ':');
+        if (c) { snprintf(model, sizeof model, "%s", c + 2); model[strcspn(model, "\n")] = 0; }
+      }
+      if (strncmp(line, "processor", 9) == 0) ncpu++;
+    }
+    fclose(f);
+  }
+  printf("machine: %s, %d logical CPUs; one core used\n", model, ncpu);
+#ifdef __VERSION__
+  printf("compiler: %s\n", __VERSION__);
+#endif
+  printf("railvib core %s\n\n", RAILVIB_VERSION);
+}
+
+typedef void (*op_fn)(void *ud);
+
+/* median over REPS of (time for n calls) / n, in seconds */
+static double timeit(op_fn fn, void *ud, int n) {
+  double t[REPS];
+  for (int r = 0; r < REPS; r++) {
+    double t0 = now();
+    for (int i = 0; i < n; i++) fn(ud);
+    t[r] = (now() - t0) / n;
+  }
+  qsort(t, REPS, sizeof t[0], cmp);
+  return t[REPS / 2];
+}
+
+typedef struct ctx {
+  rv_params p;
+  rv_model m;
+  rv_prep *pp;
+  rv_track t;
+  double x[2], sink;
+  int count;
+} ctx;
+
+static void eval_prepared(void *ud) {
+  ctx *c = ud;
+  double r[2], n[2];
+  rv_prep_eval(c->pp, 200, &c->t, 2, c->x, r, n, NULL);
+  c->sink += r[0] + n[1];
+}
+
+static void eval_fresh(void *ud) {
+  ctx *c = ud;
+  rv_model m;
+  rv_prep *pp;
+  double r[2], n[2];
+  c->p.ktr = 10e6 + (c->count++ % 100) * 1e3;   /* a changed parameter each time */
+  rv_model_build(&m, &c->p, NULL);
+  rv_prep_new(&pp, &m, 0, 50, 0, NULL);
+  rv_prep_eval(pp, 200, &c->t, 2, c->x, r, n, NULL);
+  rv_prep_free(pp);
+  c->sink += r[0];
+}
+
+/* Figure 15 of the paper: NMV and RMS at the middle and above bogie 1,
+** 10..200 km/h step 1, ktr 10..20 MN/m step 1, case damped, 0-50 Hz. */
+static void fig15(void *ud) {
+  ctx *c = ud;
+  double kmh[191], rms[382], nmv[382];
+  for (int i = 0; i < 191; i++) kmh[i] = 10 + i;
+  for (int k = 10; k <= 20; k++) {
+    rv_model m;
+    rv_prep *pp;
+    c->p.ktr = k * 1e6;
+    rv_model_build(&m, &c->p, NULL);
+    rv_prep_new(&pp, &m, 0, 50, 0, NULL);
+    rv_prep_sweep(pp, kmh, 191, &c->t, 2, c->x, rms, nmv, NULL, NULL, NULL);
+    rv_prep_free(pp);
+    c->sink += rms[0] + nmv[381];
+  }
+}
+
+static void solve_lu(void *ud) {
+  ctx *c = ud;
+  double complex Q[RV_NDOF];
+  double w = 1.0 + (c->count++ % 300);
+  rv_frf_solve(&c->m, w, 55.5, Q, NULL);
+  c->sink += creal(Q[0]);
+}
+
+static void solve_structured(void *ud) {
+  ctx *c = ud;
+  double complex Qc[4][3];
+  double w = 1.0 + (c->count++ % 300);
+  rv_frf_wheels(&c->m, w, Qc);
+  c->sink += creal(Qc[0][0]);
+}
+
+static void modes(void *ud) {
+  ctx *c = ud;
+  rv_modes ms;
+  rv_modes_compute(&c->m, &ms, NULL);
+  c->sink += ms.mode[0].f;
+}
+
+static void spectrum(void *ud) {
+  ctx *c = ud;
+  static double om[5001], ps[5001];
+  rv_response r;
+  for (int i = 0; i < 5001; i++) om[i] = 2 * 3.141592653589793 * 0.01 * i;
+  rv_response_init(&r, &c->m, 200, &c->t, c->x[0], NULL);
+  rv_response_psd_grid(&r, om, 5001, ps);
+  c->sink += ps[800];
+}
+
+int main(void) {
+  ctx c;
+  double t, tl, ts;
+  memset(&c, 0, sizeof c);
+  machine();
+  rv_params_default(&c.p);
+  rv_model_build(&c.m, &c.p, NULL);
+  c.t = rv_track_good();
+  c.x[0] = c.p.lc / 2;
+  c.x[1] = c.m.lc1;
+  if (rv_prep_new(&c.pp, &c.m, 0, 50, 0, NULL) != RV_OK) return 1;
+  eval_prepared(&c);                         /* build the level once */
+
+  t = timeit(eval_prepared, &c, 2000);
+  printf("RMS+NMV, 2 points, 200 km/h, prepared grid (%zu nodes): %8.1f us\n",
+         rv_prep_nodes(c.pp, 200), t * 1e6);
+  t = timeit(eval_fresh, &c, 100);
+  printf("RMS+NMV, 2 points, from a changed parameter:        %8.1f us\n", t * 1e6);
+  t = timeit(fig15, &c, 1);
+  printf("Figure 15 surface (11 ktr x 191 speeds x 2 points):  %8.1f ms\n", t * 1e3);
+  tl = timeit(solve_lu, &c, 20000);
+  ts = timeit(solve_structured, &c, 20000);
+  printf("one frequency, 7x7 complex LU (GSL), 1 input:       %8.3f us\n", tl * 1e6);
+  printf("one frequency, structured solve, all 4 wheelsets:   %8.3f us  (%.1fx faster, 4x the work)\n",
+         ts * 1e6, tl / ts);
+  t = timeit(modes, &c, 200);
+  printf("modes (14x14 eigenproblem + undamped):              %8.1f us\n", t * 1e6);
+  t = timeit(spectrum, &c, 20);
+  printf("PSD on 5001 frequencies:                            %8.1f us\n", t * 1e6);
+  rv_prep_free(c.pp);
+  return c.sink == 12345.678;   /* keep the work observable */
+}

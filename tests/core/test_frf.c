@@ -1,0 +1,120 @@
+/*
+** test_frf.c -- the solves, limits, point FRFs and comfort filters.
+*/
+#include "test.h"
+
+static void structured_solve_agrees_with_lu(void **state) {
+  rv_model m;
+  rv_error e;
+  (void)state;
+  for (int c = 0; c < RV_NCASES; c++) {
+    ref_model(&m, (rv_case)c, 15e6);
+    for (double f = 0.05; f < 60; f *= 1.07) {
+      double w = W(f), V = 160 / 3.6, tau[4];
+      double complex Q[RV_NDOF], Qc[4][3];
+      assert_int_equal(rv_frf_solve(&m, w, V, Q, &e), RV_OK);
+      assert_int_equal(rv_frf_wheels(&m, w, Qc), RV_OK);
+      rv_model_delays(&m, V, tau);
+      for (int i = 0; i < 3; i++) {
+        double complex s = 0;
+        double scale = 0;
+        for (int j = 0; j < 4; j++) {
+          s += Qc[j][i] * cexp(I * w * tau[j]);
+          scale += cabs(Qc[j][i]);
+        }
+        assert_near(cabs(s - Q[i]), 0, 1e-10 * scale + 1e-300);
+      }
+    }
+  }
+}
+
+static void static_limit_is_the_track(void **state) {
+  rv_model m;
+  rv_error e;
+  double complex Q[RV_NDOF];
+  const double want[RV_NDOF] = {1, 0, 0, 1, 0, 1, 0};
+  (void)state;
+  for (int c = 0; c < RV_NCASES; c++) {
+    ref_model(&m, (rv_case)c, 10e6);
+    assert_int_equal(rv_frf_solve(&m, 1e-6, 200 / 3.6, Q, &e), RV_OK);
+    for (int i = 0; i < RV_NDOF; i++) assert_near(cabs(Q[i] - want[i]), 0, 1e-6);
+  }
+}
+
+static void acceleration_vanishes_at_zero_frequency(void **state) {
+  rv_model m;
+  rv_error e;
+  double complex H;
+  double prev = INFINITY;
+  (void)state;
+  ref_model(&m, RV_CASE_DAMPED, 10e6);
+  for (double w = 1e-1; w > 1e-5; w /= 10) {
+    assert_int_equal(rv_frf_point(&m, w, 200 / 3.6, 13.2, &H, &e), RV_OK);
+    assert_true(cabs(H) < prev);
+    assert_near(cabs(H), w * w, 1e-3 * w * w + 1e-12);  /* -w^2 * 1 */
+    prev = cabs(H);
+  }
+}
+
+static void point_frf_combines_the_carbody_coordinates(void **state) {
+  rv_model m;
+  rv_error e;
+  double complex Hc[3], H;
+  double w = W(8), V = 200 / 3.6;
+  (void)state;
+  ref_model(&m, RV_CASE_DAMPED, 10e6);
+  assert_int_equal(rv_frf_carbody(&m, w, V, Hc, &e), RV_OK);
+  assert_int_equal(rv_frf_point(&m, w, V, m.lc1, &H, &e), RV_OK);
+  assert_near(cabs(H - (Hc[0] + m.p.ac * Hc[1] + m.eps * Hc[2])), 0, 1e-12 * cabs(H));
+  assert_int_equal(rv_frf_point(&m, w, V, m.p.lc / 2, &H, &e), RV_OK);
+  assert_near(cabs(H - (Hc[0] + rv_model_X(&m, m.p.lc / 2) * Hc[2])), 0, 1e-12 * cabs(H));
+  assert_error(rv_frf_point(&m, w, V, 30, &H, &e), RV_EINVAL, &e, "30", NULL);
+}
+
+static void comfort_filters(void **state) {
+  (void)state;
+  /* Wb tends to K = 0.4 at low frequency, Wa to 0; Wa ~ 1 in mid band */
+  assert_near(cabs(rv_filter_hb(1e-6)), 0.4, 1e-6);
+  assert_near(cabs(rv_filter_ha(1e-6)), 0, 1e-9);
+  assert_near(cabs(rv_filter_ha(W(10))), 1, 0.01);
+  /* Ha at its corners: |Ha| = Q1 at f1 and f2 for a second-order stage */
+  assert_near(cabs(rv_filter_ha(W(0.4))), 0.71, 0.02);
+  assert_near(cabs(rv_filter_hab(W(5)) - rv_filter_ha(W(5)) * rv_filter_hb(W(5))), 0, 1e-15);
+  for (double f = 0.01; f < 400; f *= 1.37)
+    assert_rel(rv_filter_hab2(W(f)), pow(cabs(rv_filter_hab(W(f))), 2), 1e-12);
+  /* Wb's emphasis of 4-8 Hz over 1 Hz and its roll-off above 16 Hz */
+  assert_true(cabs(rv_filter_hb(W(6))) > cabs(rv_filter_hb(W(1))));
+  assert_true(cabs(rv_filter_hb(W(80))) < cabs(rv_filter_hb(W(16))));
+  assert_string_equal(rv_comfort_scale(0.5), "very comfortable");
+  assert_string_equal(rv_comfort_scale(1.5), "comfortable");
+  assert_string_equal(rv_comfort_scale(3), "medium");
+  assert_string_equal(rv_comfort_scale(4.5), "uncomfortable");
+  assert_string_equal(rv_comfort_scale(7), "very uncomfortable");
+  assert_string_equal(rv_comfort_scale(NAN), "invalid");
+}
+
+static void track_spectrum(void **state) {
+  rv_track t = rv_track_good(), p;
+  rv_error e;
+  double V = 50;
+  (void)state;
+  assert_rel(rv_track_psd(&t, 0, V), 2.119e-7 / (V * 0.0206 * 0.0206), 1e-12);
+  assert_int_equal(rv_track_named("poor", &p, &e), RV_OK);
+  assert_rel(rv_track_psd(&p, 3, V) / rv_track_psd(&t, 3, V), 6.124 / 2.119, 1e-12);
+  assert_error(rv_track_named("bumpy", &p, &e), RV_ENAME, &e, "\"good\", \"poor\"", "bumpy", NULL);
+  p.A = -1;
+  assert_error(rv_track_check(&p, &e), RV_EINVAL, &e, "A", "-1", NULL);
+  p = t;
+  p.Oc = NAN;
+  assert_error(rv_track_check(&p, &e), RV_EINVAL, &e, "Oc", NULL);
+}
+
+static const struct CMUnitTest tests[] = {
+  cmocka_unit_test(structured_solve_agrees_with_lu),
+  cmocka_unit_test(static_limit_is_the_track),
+  cmocka_unit_test(acceleration_vanishes_at_zero_frequency),
+  cmocka_unit_test(point_frf_combines_the_carbody_coordinates),
+  cmocka_unit_test(comfort_filters),
+  cmocka_unit_test(track_spectrum),
+};
+LIST(frf_tests, tests);

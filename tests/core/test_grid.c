@@ -1,0 +1,218 @@
+/*
+** test_grid.c -- RMS and NMV: MODEL.md's table, convergence, error paths.
+*/
+#include <gsl/gsl_integration.h>
+#include "test.h"
+
+static rv_prep *prep(rv_case c, double ktr, double fmin, double fmax, int refine) {
+  rv_model m;
+  rv_prep *pp;
+  rv_error e;
+  ref_model(&m, c, ktr);
+  assert_int_equal(rv_prep_new(&pp, &m, fmin, fmax, refine, &e), RV_OK);
+  return pp;
+}
+
+static void model_table(void **state) {
+  static const struct { rv_case c; double kmh, rm, nm, rb, nb; } row[] = {
+    {RV_CASE_NONE, 100, 0.0620123, 0.293346, 0.0807453, 0.344857},
+    {RV_CASE_NONE, 200, 0.0583617, 0.418197, 0.137224, 0.620609},
+    {RV_CASE_DAMPED, 160, 0.0942428, 0.921458, 0.127118, 0.742424},
+    {RV_CASE_DAMPED, 200, 0.0767157, 0.667068, 0.146527, 0.751058},
+    {RV_CASE_UNDAMPED, 160, 0.102028, 1.00757, 0.130636, 0.786101},
+  };
+  rv_track t = rv_track_good();
+  rv_error e;
+  (void)state;
+  for (size_t i = 0; i < sizeof row / sizeof row[0]; i++) {
+    rv_prep *pp = prep(row[i].c, 10e6, 0, 50, 0);
+    const rv_model *m = rv_prep_model(pp);
+    double x[2] = {m->p.lc / 2, m->lc1}, rms[2], nmv[2];
+    assert_int_equal(rv_prep_eval(pp, row[i].kmh, &t, 2, x, rms, nmv, &e), RV_OK);
+    assert_rel(rms[0], row[i].rm, 1e-5);
+    assert_rel(nmv[0], row[i].nm, 1e-5);
+    assert_rel(rms[1], row[i].rb, 1e-5);
+    assert_rel(nmv[1], row[i].nb, 1e-5);
+    rv_prep_free(pp);
+  }
+}
+
+/* Every speed 5..400 km/h against the grid refined three levels (8x). */
+static void converges_at_every_speed(void **state) {
+  rv_prep *pp = prep(RV_CASE_DAMPED, 10e6, 0, 50, 0), *pr = prep(RV_CASE_DAMPED, 10e6, 0, 50, 3);
+  const rv_model *m = rv_prep_model(pp);
+  double x[3] = {m->p.lc / 2, m->lc1, 0};
+  rv_track t = rv_track_good();
+  rv_error e;
+  int n = 0;
+  (void)state;
+  for (double v = 5; v <= 400; v += v < 30 ? 0.53 : 4.7, n++) {
+    double r0[3], n0[3], r1[3], n1[3];
+    assert_int_equal(rv_prep_eval(pp, v, &t, 3, x, r0, n0, &e), RV_OK);
+    assert_int_equal(rv_prep_eval(pr, v, &t, 3, x, r1, n1, &e), RV_OK);
+    for (int j = 0; j < 3; j++) {
+      assert_rel(r0[j], r1[j], 1e-6);
+      assert_rel(n0[j], n1[j], 1e-6);
+    }
+  }
+  assert_true(n > 100);
+  assert_true(rv_prep_nodes(pp, 5) > rv_prep_nodes(pp, 200));   /* the grid follows the ripple */
+  rv_prep_free(pp);
+  rv_prep_free(pr);
+}
+
+typedef struct integrand { rv_response r; int weighted; } integrand;
+
+static double gc(double w, void *ud) {
+  const integrand *it = ud;
+  double g = rv_response_psd(&it->r, w);
+  if (it->weighted) { double complex h = rv_filter_hab(w); g *= creal(h * conj(h)); }
+  return g;
+}
+
+/* An independent route: GSL's adaptive Gauss-Kronrod on Gc itself. */
+static void agrees_with_adaptive_quadrature(void **state) {
+  const double speeds[] = {5, 37, 120, 200, 400};
+  rv_track t = rv_track_good();
+  rv_error e;
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(20000);
+  (void)state;
+  for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; i++) {
+    rv_prep *pp = prep(RV_CASE_UNDAMPED, 15e6, 0, 50, 0);
+    const rv_model *m = rv_prep_model(pp);
+    double x = m->lc2, rms, nmv, ir, in, err;
+    integrand it;
+    gsl_function F = {gc, &it};
+    assert_int_equal(rv_prep_eval(pp, speeds[i], &t, 1, &x, &rms, &nmv, &e), RV_OK);
+    assert_int_equal(rv_response_init(&it.r, m, speeds[i], &t, x, &e), RV_OK);
+    it.weighted = 0;
+    assert_int_equal(gsl_integration_qag(&F, 0, W(50), 0, 1e-10, 20000, GSL_INTEG_GAUSS61, ws, &ir, &err), 0);
+    it.weighted = 1;
+    assert_int_equal(gsl_integration_qag(&F, 0, W(50), 0, 1e-10, 20000, GSL_INTEG_GAUSS61, ws, &in, &err), 0);
+    assert_rel(rms, sqrt(ir / PI), 1e-6);
+    assert_rel(nmv, 6 * RV_Z95 * sqrt(in / PI), 1e-6);
+    rv_prep_free(pp);
+  }
+  gsl_integration_workspace_free(ws);
+}
+
+static void band_and_track_scaling(void **state) {
+  rv_prep *p50 = prep(RV_CASE_DAMPED, 10e6, 0, 50, 0), *p100 = prep(RV_CASE_DAMPED, 10e6, 0, 100, 0);
+  rv_prep *plo = prep(RV_CASE_DAMPED, 10e6, 0, 5, 0), *phi = prep(RV_CASE_DAMPED, 10e6, 5, 50, 0);
+  rv_track good = rv_track_good(), poor = rv_track_poor();
+  rv_error e;
+  double x = 13.2, r50, n50, r100, n100, rp, np, rl, nl, rh, nh;
+  (void)state;
+  assert_int_equal(rv_prep_eval(p50, 200, &good, 1, &x, &r50, &n50, &e), RV_OK);
+  assert_int_equal(rv_prep_eval(p100, 200, &good, 1, &x, &r100, &n100, &e), RV_OK);
+  assert_rel(r100, r50, 5e-4);       /* MODEL.md: under 0.05 % */
+  assert_rel(n100, n50, 5e-4);
+  assert_true(r100 > r50 && n100 > n50);
+  /* RMS scales with sqrt(A) */
+  assert_int_equal(rv_prep_eval(p50, 200, &poor, 1, &x, &rp, &np, &e), RV_OK);
+  assert_rel(rp / r50, sqrt(6.124 / 2.119), 1e-12);
+  assert_rel(np / n50, sqrt(6.124 / 2.119), 1e-12);
+  /* the mean squares of two adjacent bands add up */
+  assert_int_equal(rv_prep_eval(plo, 200, &good, 1, &x, &rl, &nl, &e), RV_OK);
+  assert_int_equal(rv_prep_eval(phi, 200, &good, 1, &x, &rh, &nh, &e), RV_OK);
+  assert_rel(rl * rl + rh * rh, r50 * r50, 1e-6);
+  assert_rel(nl * nl + nh * nh, n50 * n50, 1e-6);
+  rv_prep_free(p50); rv_prep_free(p100); rv_prep_free(plo); rv_prep_free(phi);
+}
+
+static int stop_at_half(void *ud, double done) {
+  (*(int *)ud)++;
+  return done >= 0.5;
+}
+
+static void sweep_matches_single_evaluations(void **state) {
+  rv_prep *pp = prep(RV_CASE_DAMPED, 20e6, 0, 50, 0);
+  double kmh[5] = {10, 55, 120, 160, 200}, x[2] = {13.2, 3.7}, rms[10], nmv[10];
+  rv_track t = rv_track_good();
+  rv_error e;
+  int calls = 0;
+  (void)state;
+  assert_int_equal(rv_prep_sweep(pp, kmh, 5, &t, 2, x, rms, nmv, NULL, NULL, &e), RV_OK);
+  for (int i = 0; i < 5; i++) {
+    double r[2], n[2];
+    assert_int_equal(rv_prep_eval(pp, kmh[i], &t, 2, x, r, n, &e), RV_OK);
+    assert_true(r[0] == rms[2 * i] && n[1] == nmv[2 * i + 1]);
+  }
+  assert_error(rv_prep_sweep(pp, kmh, 5, &t, 2, x, rms, NULL, stop_at_half, &calls, &e),
+               RV_ECANCEL, &e, "interrupted", NULL);
+  assert_int_equal(calls, 4);
+  rv_prep_free(pp);
+}
+
+static void many_points_and_repeats(void **state) {
+  rv_prep *pp = prep(RV_CASE_NONE, 0, 0, 50, 0);
+  double x[20], r[20], n[20];
+  rv_track t = rv_track_good();
+  rv_error e;
+  (void)state;
+  for (int j = 0; j < 20; j++) x[j] = 26.4 * (j % 10) / 9.0;   /* each point twice */
+  assert_int_equal(rv_prep_eval(pp, 140, &t, 20, x, r, n, &e), RV_OK);
+  for (int j = 0; j < 10; j++) {
+    double r1, n1;
+    assert_int_equal(rv_prep_eval(pp, 140, &t, 1, &x[j], &r1, &n1, &e), RV_OK);
+    assert_true(r1 == r[j] && r1 == r[j + 10] && n1 == n[j + 10]);
+  }
+  /* the two ends see the most pitch: more than the middle */
+  assert_true(r[0] > r[5] && r[9] > r[5]);
+  rv_prep_free(pp);
+}
+
+static void bad_input(void **state) {
+  rv_prep *pp = prep(RV_CASE_DAMPED, 10e6, 0, 50, 0), *q;
+  rv_track t = rv_track_good(), bad = t;
+  rv_model m;
+  rv_params p;
+  rv_error e;
+  double x = 13.2, r, n, xo = 27;
+  (void)state;
+  ref_model(&m, RV_CASE_DAMPED, 10e6);
+  assert_error(rv_prep_eval(pp, 0, &t, 1, &x, &r, &n, &e), RV_EINVAL, &e, "speed", "got 0", NULL);
+  assert_error(rv_prep_eval(pp, -5, &t, 1, &x, &r, &n, &e), RV_EINVAL, &e, "speed", NULL);
+  assert_error(rv_prep_eval(pp, NAN, &t, 1, &x, &r, &n, &e), RV_EINVAL, &e, "speed", NULL);
+  assert_error(rv_prep_eval(pp, 5000, &t, 1, &x, &r, &n, &e), RV_EINVAL, &e, "1000", NULL);
+  assert_error(rv_prep_eval(pp, 100, &t, 1, &xo, &r, &n, &e), RV_EINVAL, &e, "[0, 26.4]", "27", NULL);
+  bad.A = 0;
+  assert_error(rv_prep_eval(pp, 100, &bad, 1, &x, &r, &n, &e), RV_EINVAL, &e, "track", NULL);
+  assert_error(rv_prep_new(&q, &m, 10, 10, 0, &e), RV_EINVAL, &e, "fmax", "fmin", NULL);
+  assert_null(q);
+  assert_error(rv_prep_new(&q, &m, 20, 5, 0, &e), RV_EINVAL, &e, "fmax", NULL);
+  assert_error(rv_prep_new(&q, &m, -1, 5, 0, &e), RV_EINVAL, &e, "fmin", NULL);
+  assert_error(rv_prep_new(&q, &m, 0, 1e4, 0, &e), RV_EINVAL, &e, "500", NULL);
+  assert_error(rv_prep_new(&q, &m, 0, NAN, 0, &e), RV_EINVAL, &e, "fmax", NULL);
+  assert_error(rv_prep_new(&q, &m, 0, 50, -1, &e), RV_EINVAL, &e, "refine", NULL);
+  /* without any damping the integrals diverge: say so */
+  p = m.p;
+  p.cmc = 0;
+  assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+  assert_int_equal(rv_prep_new(&q, &m, 0, 50, 0, &e), RV_OK);   /* suspensions still damp it */
+  rv_prep_free(q);
+  p.css = p.cps = p.ctr = 0;
+  assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+  assert_error(rv_prep_new(&q, &m, 0, 50, 0, &e), RV_EINVAL, &e, "carbody bounce", "no damping",
+               "diverge", NULL);
+  assert_null(q);
+  /* too fine a grid is refused before any allocation */
+  ref_model(&m, RV_CASE_DAMPED, 10e6);
+  assert_int_equal(rv_prep_new(&q, &m, 0, 500, 0, &e), RV_OK);
+  assert_error(rv_prep_eval(q, 1, &t, 1, &x, &r, &n, &e), RV_EINVAL, &e, "nodes", NULL);
+  assert_int_equal(rv_prep_eval(q, 200, &t, 1, &x, &r, &n, &e), RV_OK);
+  rv_prep_free(q);
+  rv_prep_free(pp);
+  rv_prep_free(NULL);
+}
+
+static const struct CMUnitTest tests[] = {
+  cmocka_unit_test(model_table),
+  cmocka_unit_test(converges_at_every_speed),
+  cmocka_unit_test(agrees_with_adaptive_quadrature),
+  cmocka_unit_test(band_and_track_scaling),
+  cmocka_unit_test(sweep_matches_single_evaluations),
+  cmocka_unit_test(many_points_and_repeats),
+  cmocka_unit_test(bad_input),
+};
+LIST(grid_tests, tests);

@@ -1,0 +1,91 @@
+/*
+** test_spectrum.c -- the PSD at a point and its peaks; MODEL.md section 9.
+*/
+#include "test.h"
+
+static double psd_at(rv_case c, double ktr, double x_mid, double f) {
+  rv_model m;
+  rv_response r;
+  rv_track t = rv_track_good();
+  rv_error e;
+  ref_model(&m, c, ktr);
+  assert_int_equal(rv_response_init(&r, &m, 200, &t, x_mid ? m.p.lc / 2 : m.lc1, &e), RV_OK);
+  return rv_response_psd(&r, W(f));
+}
+
+static void psd_is_G_times_frf_squared(void **state) {
+  rv_model m;
+  rv_response r;
+  rv_track t = rv_track_poor();
+  rv_error e;
+  (void)state;
+  ref_model(&m, RV_CASE_UNDAMPED, 12e6);
+  assert_int_equal(rv_response_init(&r, &m, 170, &t, 20.0, &e), RV_OK);
+  for (double f = 0.3; f < 30; f *= 1.3) {
+    double complex H;
+    assert_int_equal(rv_frf_point(&m, W(f), 170 / 3.6, 20.0, &H, &e), RV_OK);
+    assert_rel(rv_response_psd(&r, W(f)), rv_track_psd(&t, W(f), 170 / 3.6) * pow(cabs(H), 2), 1e-9);
+  }
+  assert_error(rv_response_init(&r, &m, 170, &t, -1, &e), RV_EINVAL, &e, "[0, 26.4]", NULL);
+  assert_error(rv_response_init(&r, &m, 0.5, &t, 1, &e), RV_EINVAL, &e, "speed", NULL);
+}
+
+/* MODEL.md section 9: what a faithful implementation gives for the 8 Hz
+** line of the paper (+43.34, +115.29, +154.95 %). */
+static void increase_at_8_hz(void **state) {
+  double base = psd_at(RV_CASE_NONE, 0, 1, 8);
+  (void)state;
+  assert_near(100 * (psd_at(RV_CASE_DAMPED, 10e6, 1, 8) / base - 1), 41.1, 0.05);
+  assert_near(100 * (psd_at(RV_CASE_DAMPED, 15e6, 1, 8) / base - 1), 113.7, 0.05);
+  assert_near(100 * (psd_at(RV_CASE_DAMPED, 20e6, 1, 8) / base - 1), 157.4, 0.05);
+  /* bogie pitch line, ktr 20 vs 10 MN/m: the paper says about +400 % */
+  assert_near(100 * (psd_at(RV_CASE_DAMPED, 20e6, 1, 9.63) / psd_at(RV_CASE_DAMPED, 10e6, 1, 9.63) - 1),
+              400, 15);
+}
+
+static void peaks_are_found_refined_and_named(void **state) {
+  rv_model m;
+  rv_modes ms;
+  rv_response r;
+  rv_track t = rv_track_good();
+  rv_error e;
+  enum { N = 2001 };
+  static double om[N], ps[N];
+  rv_peak pk[64];
+  size_t np;
+  int bounce = 0, bending = 0, pitch = 0;
+  (void)state;
+  ref_model(&m, RV_CASE_DAMPED, 10e6);
+  assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
+  assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
+  for (int i = 0; i < N; i++) om[i] = W(0.01 * i);
+  rv_response_psd_grid(&r, om, N, ps);
+  assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
+  assert_true(np >= 4 && np <= 64);
+  for (size_t k = 0; k < np; k++) {
+    double f = pk[k].omega / W(1);
+    size_t i = (size_t)(f / 0.01 + 0.5);
+    assert_true(pk[k].psd >= ps[i]);                      /* refined beyond the grid */
+    assert_near(rv_response_psd(&r, pk[k].omega * (1 + 1e-5)), pk[k].psd, 1e-6 * pk[k].psd);
+    if (fabs(f - 1.14) < 0.05) bounce = !strcmp(ms.mode[pk[k].mode].name, "carbody bounce");
+    if (fabs(f - 8.08) < 0.1) bending = !strcmp(ms.mode[pk[k].mode].name, "carbody bending");
+    if (fabs(f - 9.54) < 0.1) pitch = strstr(ms.mode[pk[k].mode].name, "bogie pitch") != NULL;
+  }
+  assert_true(bounce && bending && pitch);
+  /* a too-small output still counts them all */
+  {
+    size_t np2;
+    assert_int_equal(rv_response_peaks(&r, NULL, om, ps, N, pk, 1, &np2, &e), RV_OK);
+    assert_int_equal(np2, np);
+    assert_int_equal(pk[0].mode, -1);
+  }
+  om[5] = om[4];
+  assert_error(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_EINVAL, &e, "ascending", NULL);
+}
+
+static const struct CMUnitTest tests[] = {
+  cmocka_unit_test(psd_is_G_times_frf_squared),
+  cmocka_unit_test(increase_at_8_hz),
+  cmocka_unit_test(peaks_are_found_refined_and_named),
+};
+LIST(spectrum_tests, tests);
