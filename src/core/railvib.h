@@ -2,6 +2,13 @@
 ** railvib.h -- the public face of the railvib numerical core.
 ** Vertical vibration of a railway vehicle: the rigid-flexible 7-DOF model
 ** of Dumitriu & Apostol (2023), as specified in MODEL.md.
+**
+** Conventions: SI units (speeds in km/h where a name says kmh); functions
+** that can fail return an rv_status and fill an optional rv_error; pointer
+** arguments must be valid (the core checks values, not pointers); nothing
+** prints.  The core calls gsl_set_error_handler_off() before using GSL,
+** because GSL's default handler aborts the process: a program embedding the
+** core gets GSL's errors as return codes too.
 */
 #ifndef RAILVIB_H
 #define RAILVIB_H

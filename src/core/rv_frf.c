@@ -54,7 +54,13 @@ rv_status rv_frf_solve(const rv_model *m, double omega, double V,
 ** reduces exactly to a 3x3 Schur complement on the carbody coordinates.
 ** That makes the per-frequency work of a grid a few dozen operations
 ** instead of a 7x7 LU (see tests/bench: the ratio is measured there). */
-rv_status rv_frf_wheels(const rv_model *m, double omega, double complex Qc[4][3]) {
+static rv_status singular(double omega, rv_error *e) {
+  return rv_seterr(e, RV_ENUMERIC, "frf: the dynamic stiffness is singular at %g Hz",
+                   omega / (2 * RV_PI));
+}
+
+rv_status rv_frf_wheels(const rv_model *m, double omega, double complex Qc[4][3],
+                        rv_error *e) {
   double complex S[3][3], db[4], inv_db[4], Dcb[3][4], r[3][4], alpha;
   static const int bog[4] = {RV_ZB1, RV_THB1, RV_ZB2, RV_THB2};
   double ab = m->p.ab;
@@ -62,7 +68,7 @@ rv_status rv_frf_wheels(const rv_model *m, double omega, double complex Qc[4][3]
   const double aj[4][4] = {{1, ab, 0, 0}, {1, -ab, 0, 0}, {0, 0, 1, ab}, {0, 0, 1, -ab}};
   for (int b = 0; b < 4; b++) {
     db[b] = D(m, omega, bog[b], bog[b]);
-    if (db[b] == 0) return RV_ENUMERIC;
+    if (db[b] == 0) return singular(omega, e);
     inv_db[b] = 1 / db[b];          /* complex division is costly: once each */
     for (int i = 0; i < 3; i++) Dcb[i][b] = D(m, omega, i, bog[b]);
   }
@@ -79,15 +85,15 @@ rv_status rv_frf_wheels(const rv_model *m, double omega, double complex Qc[4][3]
       for (int b = 0; b < 4; b++) s -= Dcb[i][b] * alpha * aj[w][b] * inv_db[b];
       r[i][w] = s;
     }
-  /* 3x3 complex symmetric solve by Cramer's rule: the system is small and
-  ** well conditioned wherever D is (the bogie pivots were divided out). */
+  /* 3x3 solve by the adjugate: no pivoting to decide for so small a system;
+  ** tests/core/test_frf.c checks it against GSL's LU over the whole band. */
   {
     double complex c00 = S[1][1] * S[2][2] - S[1][2] * S[2][1];
     double complex c01 = S[1][2] * S[2][0] - S[1][0] * S[2][2];
     double complex c02 = S[1][0] * S[2][1] - S[1][1] * S[2][0];
     double complex det = S[0][0] * c00 + S[0][1] * c01 + S[0][2] * c02, inv;
     double complex A[3][3];
-    if (det == 0 || !rv_finite(creal(det)) || !rv_finite(cimag(det))) return RV_ENUMERIC;
+    if (det == 0 || !rv_finite(creal(det)) || !rv_finite(cimag(det))) return singular(omega, e);
     inv = 1 / det;
     A[0][0] = c00;
     A[0][1] = S[0][2] * S[2][1] - S[0][1] * S[2][2];

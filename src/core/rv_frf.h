@@ -20,7 +20,7 @@ rv_status rv_frf_solve(const rv_model *m, double omega, double V,
 ** wheelset j alone, with no phase: Qc[j][k].  Exploits the structure of D
 ** (bogies couple only through the carbody); agrees with rv_frf_solve. */
 rv_status rv_frf_wheels(const rv_model *m, double omega,
-                        double complex Qc[4][3]);
+                        double complex Qc[4][3], rv_error *e);
 
 /* Acceleration FRF at carbody point x per unit track amplitude. */
 rv_status rv_frf_point(const rv_model *m, double omega, double V, double x,

@@ -10,6 +10,7 @@
 ** same in every panel.
 */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_integration.h>
@@ -53,6 +54,8 @@ struct rv_prep {
   rv_model m;
   double wa, wb;          /* band, rad/s */
   double h0;              /* level-0 panel width */
+  char sharp[RV_NAME_MAX];  /* the resonance that sets h0, for messages */
+  double sharp_f, sharp_zeta;
   int refine;
   double xg[NGL], wg[NGL];  /* GL nodes and weights on [-1, 1] */
   level *lv[MAXLEV];
@@ -82,22 +85,35 @@ void rv_prep_free(rv_prep *pp) {
 
 const rv_model *rv_prep_model(const rv_prep *pp) { return &pp->m; }
 
-/* The sharpest resonance that reaches the carbody sets the base panel. */
+/* The sharpest resonance that reaches the carbody sets the base panel.
+** Only oscillating modes count: an overdamped real root makes no peak. */
 static rv_status base_width(rv_prep *pp, rv_error *e) {
   rv_modes ms;
   rv_status st;
   double band = pp->wb - pp->wa, hmin = band / 64;
   if ((st = rv_modes_compute(&pp->m, &ms, e)) != RV_OK) return st;
+  snprintf(pp->sharp, sizeof pp->sharp, "the band itself");
   for (int k = 0; k < ms.n; k++) {
     const rv_mode *md = &ms.mode[k];
-    double w = 2 * RV_PI * md->f, body = md->energy[RV_ZC] + md->energy[RV_THC] + md->energy[RV_TC];
-    if (body < 1e-12 || w < pp->wa - band || w > pp->wb + band) continue;
-    if (-creal(md->s) <= 1e-12 * w && w >= pp->wa && w <= pp->wb)
+    double w = cimag(md->s), re = fabs(creal(md->s));
+    double body = md->energy[RV_ZC] + md->energy[RV_THC] + md->energy[RV_TC];
+    /* seen from the band, a peak outside it is as wide as its distance */
+    double dist = w < pp->wa ? pp->wa - w : w > pp->wb ? w - pp->wb : 0;
+    double width = re > dist ? re : dist;
+    if (!(w > 0) || body < 1e-12) continue;
+    if (re <= 1e-12 * w && dist == 0)
       return rv_seterr(e, RV_EINVAL,
                        "mode '%s' at %.4g Hz has no damping, so RMS and NMV diverge; "
                        "give it damping (cmc, css, cps > 0)", md->name, md->f);
-    if (RES_FACTOR * -creal(md->s) < hmin) hmin = RES_FACTOR * -creal(md->s);
+    if (RES_FACTOR * width < hmin) {
+      hmin = RES_FACTOR * width;
+      snprintf(pp->sharp, sizeof pp->sharp, "'%s'", md->name);
+      pp->sharp_f = md->f;
+      pp->sharp_zeta = md->zeta;
+    }
   }
+  if (!(hmin > 0 && rv_finite(hmin)))
+    return rv_seterr(e, RV_ENUMERIC, "grid: no usable panel width (%g rad/s)", hmin);
   pp->h0 = hmin;
   return RV_OK;
 }
@@ -140,22 +156,38 @@ static int level_for(const rv_prep *pp, double V) {
   return L < MAXLEV ? L : MAXLEV - 1;
 }
 
-static size_t panels_at(const rv_prep *pp, int L) {
+/* In double: a lightly damped mode can ask for more panels than size_t
+** holds; callers compare with MAXNODES before converting. */
+static double panels_at(const rv_prep *pp, int L) {
   double n = ceil((pp->wb - pp->wa) / pp->h0 * ldexp(1.0, L) - 1e-9);
-  return n < 1 ? 1 : (size_t)n;
+  return n < 1 ? 1 : n;
 }
 
 size_t rv_prep_nodes(const rv_prep *pp, double kmh) {
-  return panels_at(pp, level_for(pp, RV_KMH(kmh))) * NGL;
+  double n;
+  if (!(kmh >= RV_SPEED_MIN && kmh <= RV_SPEED_MAX)) return 0;
+  n = panels_at(pp, level_for(pp, RV_KMH(kmh))) * NGL;
+  return n <= MAXNODES ? (size_t)n : 0;
 }
 
 static rv_status build_level(rv_prep *pp, int L, rv_error *e) {
   level *l;
-  size_t npan = panels_at(pp, L), n = npan * NGL;
-  if (n > MAXNODES)
+  double need = panels_at(pp, L) * NGL;
+  size_t npan, n;
+  if (need > MAXNODES) {
+    if (panels_at(pp, pp->refine) * NGL > MAXNODES)     /* too many even at full speed */
+      return rv_seterr(e, RV_EINVAL,
+                       "grid: the sharpest resonance, %s at %.4g Hz (zeta = %.3g), needs %.3g "
+                       "frequency nodes over this band (at most %u): it is too lightly damped "
+                       "for the band; narrow the band or add damping",
+                       pp->sharp, pp->sharp_f, pp->sharp_zeta, need, MAXNODES);
     return rv_seterr(e, RV_EINVAL,
-                     "grid: %zu frequency nodes would be needed (at most %u): "
-                     "raise the speed or narrow the band", n, MAXNODES);
+                     "grid: %.3g frequency nodes would be needed to follow the geometric "
+                     "filtering at this speed (at most %u): raise the speed or narrow the band",
+                     need, MAXNODES);
+  }
+  npan = (size_t)panels_at(pp, L);
+  n = npan * NGL;
   l = calloc(1, sizeof *l);
   if (l == NULL) return rv_seterr(e, RV_ENOMEM, "grid: out of memory");
   l->npan = npan;
@@ -177,10 +209,9 @@ static rv_status build_level(rv_prep *pp, int L, rv_error *e) {
       l->om[k] = w;
       l->wq[k] = 0.5 * l->h * pp->wg[i] / RV_PI;
       l->hab2[k] = rv_filter_hab2(w);
-      if (rv_frf_wheels(&pp->m, w, (double complex (*)[3])(l->qc + 12 * k)) != RV_OK) {
+      if (rv_frf_wheels(&pp->m, w, (double complex (*)[3])(l->qc + 12 * k), e) != RV_OK) {
         level_free(l);
-        return rv_seterr(e, RV_ENUMERIC, "grid: the dynamic stiffness is singular at %g Hz",
-                         w / (2 * RV_PI));
+        return RV_ENUMERIC;
       }
     }
   }
@@ -188,23 +219,32 @@ static rv_status build_level(rv_prep *pp, int L, rv_error *e) {
   return RV_OK;
 }
 
-static const double *point_coef(const rv_prep *pp, level *l, double x, rv_error *e) {
+/* The coefficients of point x on level l, from the cache or computed into a
+** slot.  Slots in *pinned are in use by the caller and are never evicted. */
+static const double *point_coef(const rv_prep *pp, level *l, double x, unsigned *pinned,
+                                rv_error *e) {
   ptcache *pc;
+  int slot = -1;
   double d = pp->m.p.lc / 2 - x, X = rv_model_X(&pp->m, x);
   for (int i = 0; i < l->npt; i++)
-    if (l->pt[i].x == x) return l->pt[i].c;
+    if (l->pt[i].x == x) { *pinned |= 1u << i; return l->pt[i].c; }
   if (l->npt < NPTCACHE) {
-    pc = &l->pt[l->npt++];
-    pc->c = NULL;
+    slot = l->npt++;
+    l->pt[slot].c = NULL;
   } else {
-    pc = &l->pt[l->next];
-    l->next = (l->next + 1) % NPTCACHE;
+    for (int k = 0; k < NPTCACHE && slot < 0; k++) {
+      int i = (l->next + k) % NPTCACHE;
+      if (!(*pinned & (1u << i))) slot = i;
+    }
+    l->next = (slot + 1) % NPTCACHE;
   }
+  pc = &l->pt[slot];
   if (pc->c == NULL && (pc->c = malloc(l->nnode * NCOEF * sizeof *pc->c)) == NULL) {
-    l->npt--;
+    l->npt--;           /* only a fresh slot has no buffer, and it is the last */
     rv_seterr(e, RV_ENOMEM, "grid: out of memory");
     return NULL;
   }
+  *pinned |= 1u << slot;
   pc->x = x;
   for (size_t k = 0; k < l->nnode; k++) {
     const double complex *q = l->qc + 12 * k;
@@ -283,11 +323,9 @@ static rv_status eval_chunk(rv_prep *pp, double kmh, const rv_track *t, size_t n
   level *l;
   if (pp->lv[L] == NULL && (st = build_level(pp, L, e)) != RV_OK) return st;
   l = pp->lv[L];
-  for (size_t j = 0; j < npts; j++) {
-    /* a cached point may be evicted by a later one in this chunk: fetch
-    ** all first, and the chunk is never larger than the cache */
-    if ((coef[j] = point_coef(pp, l, x[j], e)) == NULL) return RV_ENOMEM;
-  }
+  unsigned pinned = 0;        /* a chunk is at most half the cache: a free slot remains */
+  for (size_t j = 0; j < npts; j++)
+    if ((coef[j] = point_coef(pp, l, x[j], &pinned, e)) == NULL) return RV_ENOMEM;
   accumulate(pp, l, V, t, npts, coef, srms, snmv);
   for (size_t j = 0; j < npts; j++) {
     if (!rv_finite(srms[j]) || !rv_finite(snmv[j]) || srms[j] < 0 || snmv[j] < 0)

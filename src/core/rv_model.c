@@ -17,6 +17,29 @@ static void element(rv_model *m, const double a[RV_NDOF], double k, double c) {
     }
 }
 
+static const char *const coord[RV_NDOF] = {"zc", "thc", "Tc", "zb1", "thb1", "zb2", "thb2"};
+
+/* Values each finite on their own can still overflow in products. */
+static rv_status check_finite(const rv_model *m, rv_error *e) {
+  const double d[] = {m->EI, m->mmc, m->kmc, m->zeta_c, m->eps, m->lambda};
+  const char *const dn[] = {"EI", "mmc", "kmc", "zeta_c", "eps", "lambda"};
+  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+    if (!rv_finite(d[i]))
+      return rv_seterr(e, RV_EINVAL,
+                       "parameters out of numerical range: the derived %s is not finite", dn[i]);
+  for (int i = 0; i < RV_NDOF; i++) {
+    if (!(rv_finite(m->M[i]) && m->M[i] > 0))
+      return rv_seterr(e, RV_EINVAL, "parameters out of numerical range: mass of %s is %g",
+                       coord[i], m->M[i]);
+    for (int j = 0; j < RV_NDOF; j++)
+      if (!rv_finite(m->K[i][j]) || !rv_finite(m->C[i][j]))
+        return rv_seterr(e, RV_EINVAL,
+                         "parameters out of numerical range: the %s entry (%s, %s) is not finite",
+                         rv_finite(m->K[i][j]) ? "damping" : "stiffness", coord[i], coord[j]);
+  }
+  return RV_OK;
+}
+
 rv_status rv_model_build(rv_model *m, const rv_params *p, rv_error *e) {
   rv_status st;
   double w, ac, ab, hc, hb, eps, lam;
@@ -63,7 +86,7 @@ rv_status rv_model_build(rv_model *m, const rv_params *p, rv_error *e) {
     element(m, rod2, 2 * m->ktr, 2 * m->ctr);
     element(m, bend, m->kmc, p->cmc);
   }
-  return RV_OK;
+  return check_finite(m, e);
 }
 
 double rv_model_X(const rv_model *m, double x) {

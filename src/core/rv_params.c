@@ -11,97 +11,98 @@
 /* Allowed-range rules for the stored parameters. */
 enum { R_POS, R_NONNEG, R_AC, R_AB, R_NONE };
 
-typedef struct entry {
-  rv_param_info info;
+/* One row per parameter: name, symbol, unit, meaning, kind, default (Table 1;
+** 0 for derived ones), allowed range in words, range rule.  Stored rows
+** name a field of rv_params; the table and the offsets come from this list. */
+#define PARAMS(X) \
+  X(mc, "m_c", "kg", "carbody mass", STORED, 34000, "> 0", R_POS) \
+  X(Jc, "J_c", "kg m^2", "carbody pitch moment of inertia", STORED, 1963840, "> 0", R_POS) \
+  X(lc, "l_c", "m", "carbody length", STORED, 26.4, "> 0", R_POS) \
+  X(ac, "a_c", "m", "half the distance between the bogie pivots (2ac = 19 m)", STORED, 9.5, "0 < ac < lc/2", R_AC) \
+  X(mb, "m_b", "kg", "bogie mass", STORED, 3200, "> 0", R_POS) \
+  X(Jb, "J_b", "kg m^2", "bogie pitch moment of inertia", STORED, 2048, "> 0", R_POS) \
+  X(ab, "a_b", "m", "half the bogie wheelbase (2ab = 2.56 m)", STORED, 1.28, "0 < ab < ac", R_AB) \
+  X(fc, "f_c", "Hz", "first vertical bending frequency of the carbody", STORED, 8, "> 0", R_POS) \
+  X(cmc, "c_mc", "N s/m", "modal damping of the carbody bending mode", STORED, 53117, ">= 0", R_NONNEG) \
+  X(kps, "k_ps", "N/m", "primary suspension stiffness, per axle box", STORED, 1.1e6, "> 0", R_POS) \
+  X(cps, "c_ps", "N s/m", "primary suspension damping, per axle box", STORED, 13050, ">= 0", R_NONNEG) \
+  X(kss, "k_ss", "N/m", "secondary suspension stiffness, per side", STORED, 0.6e6, "> 0", R_POS) \
+  X(css, "c_ss", "N s/m", "secondary suspension damping, per side", STORED, 17220, ">= 0", R_NONNEG) \
+  X(ktr, "k_tr", "N/m", "traction rod stiffness, per side", STORED, 10e6, ">= 0", R_NONNEG) \
+  X(ctr, "c_tr", "N s/m", "traction rod damping, per side (case damped)", STORED, 25e3, ">= 0", R_NONNEG) \
+  X(hc, "h_c", "m", "traction rod below the carbody's neutral axis", STORED, 1.3, ">= 0", R_NONNEG) \
+  X(hb, "h_b", "m", "traction rod above the bogie's centre of gravity", STORED, 0.2, ">= 0", R_NONNEG) \
+  X(EI, "E_c I_c", "N m^2", "carbody flexural rigidity (setting it sets fc)", SETTABLE, 0, "> 0", R_POS) \
+  X(zeta_c, "zeta_c", "1", "damping ratio of the bending mode (setting it sets cmc)", SETTABLE, 0, ">= 0", R_NONNEG) \
+  X(mmc, "m_mc", "kg", "modal mass of the bending mode", DERIVED, 0, "derived", R_NONE) \
+  X(kmc, "k_mc", "N/m", "modal stiffness of the bending mode", DERIVED, 0, "derived", R_NONE) \
+  X(eps, "epsilon", "1", "bending shape at the bogie pivots, X(lc1) = X(lc2)", DERIVED, 0, "derived", R_NONE) \
+  X(lambda, "lambda", "1/m", "bending slope at the pivots, X'(lc1) = -X'(lc2)", DERIVED, 0, "derived", R_NONE) \
+  X(beta, "beta", "1/m", "bending wavenumber, beta lc = 4.73004", DERIVED, 0, "derived", R_NONE) \
+  X(gamma, "gamma", "1", "bending shape coefficient", DERIVED, 0, "derived", R_NONE)
+
+typedef struct rule {
   ptrdiff_t off;            /* offset in rv_params, or -1 */
   int rule;
-} entry;
+} rule;
 
-#define S(f) offsetof(rv_params, f)
-static const entry table[] = {
-  {{"mc", "m_c", "kg", "carbody mass", RV_PK_STORED, 34000, "> 0"}, S(mc), R_POS},
-  {{"Jc", "J_c", "kg m^2", "carbody pitch moment of inertia", RV_PK_STORED, 1963840, "> 0"}, S(Jc), R_POS},
-  {{"lc", "l_c", "m", "carbody length", RV_PK_STORED, 26.4, "> 0"}, S(lc), R_POS},
-  {{"ac", "a_c", "m", "half the distance between the bogie pivots (2ac = 19 m)", RV_PK_STORED, 9.5, "0 < ac < lc/2"}, S(ac), R_AC},
-  {{"mb", "m_b", "kg", "bogie mass", RV_PK_STORED, 3200, "> 0"}, S(mb), R_POS},
-  {{"Jb", "J_b", "kg m^2", "bogie pitch moment of inertia", RV_PK_STORED, 2048, "> 0"}, S(Jb), R_POS},
-  {{"ab", "a_b", "m", "half the bogie wheelbase (2ab = 2.56 m)", RV_PK_STORED, 1.28, "0 < ab < ac"}, S(ab), R_AB},
-  {{"fc", "f_c", "Hz", "first vertical bending frequency of the carbody", RV_PK_STORED, 8, "> 0"}, S(fc), R_POS},
-  {{"cmc", "c_mc", "N s/m", "modal damping of the carbody bending mode", RV_PK_STORED, 53117, ">= 0"}, S(cmc), R_NONNEG},
-  {{"kps", "k_ps", "N/m", "primary suspension stiffness, per axle box", RV_PK_STORED, 1.1e6, "> 0"}, S(kps), R_POS},
-  {{"cps", "c_ps", "N s/m", "primary suspension damping, per axle box", RV_PK_STORED, 13050, ">= 0"}, S(cps), R_NONNEG},
-  {{"kss", "k_ss", "N/m", "secondary suspension stiffness, per side", RV_PK_STORED, 0.6e6, "> 0"}, S(kss), R_POS},
-  {{"css", "c_ss", "N s/m", "secondary suspension damping, per side", RV_PK_STORED, 17220, ">= 0"}, S(css), R_NONNEG},
-  {{"ktr", "k_tr", "N/m", "traction rod stiffness, per side", RV_PK_STORED, 10e6, ">= 0"}, S(ktr), R_NONNEG},
-  {{"ctr", "c_tr", "N s/m", "traction rod damping, per side (case damped)", RV_PK_STORED, 25e3, ">= 0"}, S(ctr), R_NONNEG},
-  {{"hc", "h_c", "m", "traction rod below the carbody's neutral axis", RV_PK_STORED, 1.3, ">= 0"}, S(hc), R_NONNEG},
-  {{"hb", "h_b", "m", "traction rod above the bogie's centre of gravity", RV_PK_STORED, 0.2, ">= 0"}, S(hb), R_NONNEG},
-  {{"EI", "E_c I_c", "N m^2", "carbody flexural rigidity (setting it sets fc)", RV_PK_SETTABLE, 0, "> 0"}, -1, R_POS},
-  {{"zeta_c", "zeta_c", "1", "damping ratio of the bending mode (setting it sets cmc)", RV_PK_SETTABLE, 0, ">= 0"}, -1, R_NONNEG},
-  {{"mmc", "m_mc", "kg", "modal mass of the bending mode", RV_PK_DERIVED, 0, "derived"}, -1, R_NONE},
-  {{"kmc", "k_mc", "N/m", "modal stiffness of the bending mode", RV_PK_DERIVED, 0, "derived"}, -1, R_NONE},
-  {{"eps", "epsilon", "1", "bending shape at the bogie pivots, X(lc1) = X(lc2)", RV_PK_DERIVED, 0, "derived"}, -1, R_NONE},
-  {{"lambda", "lambda", "1/m", "bending slope at the pivots, X'(lc1) = -X'(lc2)", RV_PK_DERIVED, 0, "derived"}, -1, R_NONE},
-  {{"beta", "beta", "1/m", "bending wavenumber, beta lc = 4.73004", RV_PK_DERIVED, 0, "derived"}, -1, R_NONE},
-  {{"gamma", "gamma", "1", "bending shape coefficient", RV_PK_DERIVED, 0, "derived"}, -1, R_NONE},
-};
-#undef S
-#define NTABLE (sizeof table / sizeof table[0])
-
-/* The public view is an array of rv_param_info, so copy it out once. */
-static rv_param_info infos[NTABLE];
-static int infos_ready;
+#define OFF_STORED(f) offsetof(rv_params, f)
+#define OFF_SETTABLE(f) -1
+#define OFF_DERIVED(f) -1
+#define INFO(n, sym, unit, mean, kind, d, rng, r) {#n, sym, unit, mean, RV_PK_##kind, d, rng},
+#define RULE(n, sym, unit, mean, kind, d, rng, r) {OFF_##kind(n), r},
+static const rv_param_info infos[] = {PARAMS(INFO)};
+static const rule rules[] = {PARAMS(RULE)};
+#undef INFO
+#undef RULE
+#define NTABLE (sizeof infos / sizeof infos[0])
 
 const rv_param_info *rv_param_table(size_t *n) {
-  if (!infos_ready) {
-    for (size_t i = 0; i < NTABLE; i++) infos[i] = table[i].info;
-    infos_ready = 1;
-  }
   if (n) *n = NTABLE;
   return infos;
 }
 
-static const entry *find(const char *name) {
-  if (name == NULL) return NULL;
+/* The row index of a name, or -1. */
+static int find(const char *name) {
+  if (name == NULL) return -1;
   for (size_t i = 0; i < NTABLE; i++)
-    if (strcmp(table[i].info.name, name) == 0) return &table[i];
-  return NULL;
+    if (strcmp(infos[i].name, name) == 0) return (int)i;
+  return -1;
 }
 
 const rv_param_info *rv_param_find(const char *name) {
-  const entry *en = find(name);
-  if (en == NULL) return NULL;
-  return &rv_param_table(NULL)[en - table];
+  int i = find(name);
+  return i < 0 ? NULL : &infos[i];
 }
 
 void rv_params_default(rv_params *p) {
   memset(p, 0, sizeof *p);
   for (size_t i = 0; i < NTABLE; i++)
-    if (table[i].off >= 0)
-      *(double *)((char *)p + table[i].off) = table[i].info.deflt;
+    if (rules[i].off >= 0) *(double *)((char *)p + rules[i].off) = infos[i].deflt;
   p->rodcase = RV_CASE_DAMPED;
 }
 
-static double field(const rv_params *p, const entry *en) {
-  return *(const double *)((const char *)p + en->off);
+static double field(const rv_params *p, int i) {
+  return *(const double *)((const char *)p + rules[i].off);
 }
 
-static rv_status check_one(const rv_params *p, const entry *en, rv_error *e) {
-  const char *nm = en->info.name;
-  double v = field(p, en);
+static rv_status check_one(const rv_params *p, int i, rv_error *e) {
+  const rv_param_info *in = &infos[i];
+  const char *nm = in->name;
+  double v = field(p, i);
   if (!rv_finite(v))
     return rv_seterr(e, RV_EINVAL, "parameter '%s': expected a finite number %s, got %g",
-                     nm, en->info.range, v);
-  switch (en->rule) {
+                     nm, in->range, v);
+  switch (rules[i].rule) {
     case R_POS:
       if (!(v > 0))
         return rv_seterr(e, RV_EINVAL, "parameter '%s': expected a number > 0 (%s), got %g",
-                         nm, en->info.unit, v);
+                         nm, in->unit, v);
       break;
     case R_NONNEG:
       if (!(v >= 0))
         return rv_seterr(e, RV_EINVAL, "parameter '%s': expected a number >= 0 (%s), got %g",
-                         nm, en->info.unit, v);
+                         nm, in->unit, v);
       break;
     case R_AC:
       if (!(v > 0 && v < p->lc / 2))
@@ -121,8 +122,8 @@ rv_status rv_params_check(const rv_params *p, rv_error *e) {
   rv_status st;
   /* lc first: the rule for ac refers to it, and ab's to ac */
   for (size_t i = 0; i < NTABLE; i++) {
-    if (table[i].off < 0) continue;
-    if ((st = check_one(p, &table[i], e)) != RV_OK) return st;
+    if (rules[i].off < 0) continue;
+    if ((st = check_one(p, (int)i, e)) != RV_OK) return st;
   }
   if (p->rodcase != RV_CASE_NONE && p->rodcase != RV_CASE_DAMPED &&
       p->rodcase != RV_CASE_UNDAMPED)
@@ -160,25 +161,26 @@ static rv_status derived(const rv_params *p, const char *name, double *v, rv_err
 }
 
 rv_status rv_param_get(const rv_params *p, const char *name, double *v, rv_error *e) {
-  const entry *en = find(name);
-  if (en == NULL) return unknown(name, e);
-  if (en->off >= 0) { *v = field(p, en); return RV_OK; }
+  int i = find(name);
+  if (i < 0) return unknown(name, e);
+  if (rules[i].off >= 0) { *v = field(p, i); return RV_OK; }
   return derived(p, name, v, e);
 }
 
 rv_status rv_param_set(rv_params *p, const char *name, double v, rv_error *e) {
-  const entry *en = find(name);
+  int i = find(name);
   rv_params q = *p;
   rv_status st;
-  if (en == NULL) return unknown(name, e);
-  if (en->info.kind == RV_PK_DERIVED)
+  if (i < 0) return unknown(name, e);
+  if (infos[i].kind == RV_PK_DERIVED)
     return rv_seterr(e, RV_EINVAL, "parameter '%s' is derived and read-only (%s)",
-                     name, en->info.meaning);
-  if (!rv_finite(v) || (en->rule == R_POS && !(v > 0)) || (en->rule == R_NONNEG && !(v >= 0)))
+                     name, infos[i].meaning);
+  if (!rv_finite(v) || (rules[i].rule == R_POS && !(v > 0)) ||
+      (rules[i].rule == R_NONNEG && !(v >= 0)))
     return rv_seterr(e, RV_EINVAL, "parameter '%s': expected a finite number %s (%s), got %g",
-                     name, en->info.range, en->info.unit, v);
-  if (en->off >= 0) {
-    *(double *)((char *)&q + en->off) = v;
+                     name, infos[i].range, infos[i].unit, v);
+  if (rules[i].off >= 0) {
+    *(double *)((char *)&q + rules[i].off) = v;
   } else if (strcmp(name, "EI") == 0) {
     q.fc = rv_beam_fc(v, q.mc, q.lc);
   } else {                                   /* zeta_c */

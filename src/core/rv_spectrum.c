@@ -24,7 +24,7 @@ rv_status rv_response_init(rv_response *r, const rv_model *m, double kmh,
 double rv_response_psd(const rv_response *r, double omega) {
   double complex Qc[4][3], H = 0;
   double tau[4], d = r->m.p.lc / 2 - r->x, X = rv_model_X(&r->m, r->x);
-  if (rv_frf_wheels(&r->m, omega, Qc) != RV_OK) return NAN;
+  if (rv_frf_wheels(&r->m, omega, Qc, NULL) != RV_OK) return NAN;
   rv_model_delays(&r->m, r->V, tau);
   for (int j = 0; j < 4; j++)
     H += (Qc[j][0] + d * Qc[j][1] + X * Qc[j][2]) * cexp(I * omega * tau[j]);
@@ -32,9 +32,15 @@ double rv_response_psd(const rv_response *r, double omega) {
   return rv_track_psd(&r->track, omega, r->V) * creal(H * conj(H));
 }
 
-void rv_response_psd_grid(const rv_response *r, const double *omega, size_t n,
-                          double *psd) {
-  for (size_t i = 0; i < n; i++) psd[i] = rv_response_psd(r, omega[i]);
+rv_status rv_response_psd_grid(const rv_response *r, const double *omega, size_t n,
+                               double *psd, rv_error *e) {
+  for (size_t i = 0; i < n; i++) {
+    psd[i] = rv_response_psd(r, omega[i]);
+    if (!rv_finite(psd[i]))
+      return rv_seterr(e, RV_ENUMERIC, "psd: the response is not finite at %g Hz",
+                       omega[i] / (2 * RV_PI));
+  }
+  return RV_OK;
 }
 
 static double negpsd(double w, void *ud) { return -rv_response_psd(ud, w); }

@@ -21,12 +21,14 @@ typedef struct rv_response {
 rv_status rv_response_init(rv_response *r, const rv_model *m, double kmh,
                            const rv_track *t, double x, rv_error *e);
 
-/* Gc(x, omega) = G(omega) |H(x, omega)|^2, (m/s^2)^2 s / rad. */
+/* Gc(x, omega) = G(omega) |H(x, omega)|^2, (m/s^2)^2 s / rad; NaN where
+** the dynamic stiffness is singular (only for undamped systems). */
 double rv_response_psd(const rv_response *r, double omega);
 
-/* Fill psd[i] = Gc at omega[i] for n frequencies. */
-void rv_response_psd_grid(const rv_response *r, const double *omega,
-                          size_t n, double *psd);
+/* Fill psd[i] = Gc at omega[i] for n frequencies; fails if any is not
+** finite. */
+rv_status rv_response_psd_grid(const rv_response *r, const double *omega,
+                               size_t n, double *psd, rv_error *e);
 
 typedef struct rv_peak {
   double omega;     /* refined position, rad/s */

@@ -117,7 +117,7 @@ static void solve_structured(void *ud) {
   ctx *c = ud;
   double complex Qc[4][3];
   double w = 1.0 + (c->count++ % 300);
-  rv_frf_wheels(&c->m, w, Qc);
+  rv_frf_wheels(&c->m, w, Qc, NULL);
   c->sink += creal(Qc[0][0]);
 }
 
@@ -134,7 +134,7 @@ static void spectrum(void *ud) {
   rv_response r;
   for (int i = 0; i < 5001; i++) om[i] = 2 * 3.141592653589793 * 0.01 * i;
   rv_response_init(&r, &c->m, 200, &c->t, c->x[0], NULL);
-  rv_response_psd_grid(&r, om, 5001, ps);
+  rv_response_psd_grid(&r, om, 5001, ps, NULL);
   c->sink += ps[800];
 }
 

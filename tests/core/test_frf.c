@@ -13,7 +13,7 @@ static void structured_solve_agrees_with_lu(void **state) {
       double w = W(f), V = 160 / 3.6, tau[4];
       double complex Q[RV_NDOF], Qc[4][3];
       assert_int_equal(rv_frf_solve(&m, w, V, Q, &e), RV_OK);
-      assert_int_equal(rv_frf_wheels(&m, w, Qc), RV_OK);
+      assert_int_equal(rv_frf_wheels(&m, w, Qc, &e), RV_OK);
       rv_model_delays(&m, V, tau);
       for (int i = 0; i < 3; i++) {
         double complex s = 0;

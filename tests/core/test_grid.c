@@ -71,24 +71,49 @@ static double gc(double w, void *ud) {
 }
 
 /* An independent route: GSL's adaptive Gauss-Kronrod on Gc itself. */
+/* An independent route: GSL's adaptive Gauss-Kronrod on Gc itself, for the
+** reference vehicle and for sets far from it (light damping, a stiff rod,
+** another geometry, bands not starting at 0). */
 static void agrees_with_adaptive_quadrature(void **state) {
-  const double speeds[] = {5, 37, 120, 200, 400};
+  static const struct {
+    double kmh, fmin, fmax, x;
+    const char *set[4];
+    double val[4];
+  } cs[] = {
+    {5, 0, 50, 22.7, {NULL}, {0}},
+    {37, 0, 50, 13.2, {NULL}, {0}},
+    {200, 0, 50, 3.7, {NULL}, {0}},
+    {400, 0, 50, 0, {NULL}, {0}},
+    {5, 0.5, 50, 13.2, {"cmc", "css", NULL}, {530, 172}},
+    {60, 0, 100, 3.7, {"ktr", NULL}, {1e9}},
+    {140, 8.2, 8.5, 13.2, {"cmc", NULL}, {5}},
+    {90, 0, 50, 10, {"lc", "ac", "ab", NULL}, {30, 11, 1.5}},
+    {5, 0, 1, 13.2, {"css", "cps", "cmc", NULL}, {1e-9, 1e-9, 1e-9}},
+  };
   rv_track t = rv_track_good();
   rv_error e;
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(20000);
   (void)state;
-  for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; i++) {
-    rv_prep *pp = prep(RV_CASE_UNDAMPED, 15e6, 0, 50, 0);
-    const rv_model *m = rv_prep_model(pp);
-    double x = m->lc2, rms, nmv, ir, in, err;
+  for (size_t i = 0; i < sizeof cs / sizeof cs[0]; i++) {
+    rv_params p;
+    rv_model m;
+    rv_prep *pp;
+    double x = cs[i].x, rms, nmv, ir, in, err;
     integrand it;
     gsl_function F = {gc, &it};
-    assert_int_equal(rv_prep_eval(pp, speeds[i], &t, 1, &x, &rms, &nmv, &e), RV_OK);
-    assert_int_equal(rv_response_init(&it.r, m, speeds[i], &t, x, &e), RV_OK);
+    rv_params_default(&p);
+    p.rodcase = RV_CASE_UNDAMPED;
+    for (int k = 0; cs[i].set[k]; k++) assert_int_equal(rv_param_set(&p, cs[i].set[k], cs[i].val[k], &e), RV_OK);
+    assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+    assert_int_equal(rv_prep_new(&pp, &m, cs[i].fmin, cs[i].fmax, 0, &e), RV_OK);
+    assert_int_equal(rv_prep_eval(pp, cs[i].kmh, &t, 1, &x, &rms, &nmv, &e), RV_OK);
+    assert_int_equal(rv_response_init(&it.r, &m, cs[i].kmh, &t, x, &e), RV_OK);
     it.weighted = 0;
-    assert_int_equal(gsl_integration_qag(&F, 0, W(50), 0, 1e-10, 20000, GSL_INTEG_GAUSS61, ws, &ir, &err), 0);
+    assert_int_equal(gsl_integration_qag(&F, W(cs[i].fmin), W(cs[i].fmax), 0, 1e-11, 20000,
+                                         GSL_INTEG_GAUSS61, ws, &ir, &err), 0);
     it.weighted = 1;
-    assert_int_equal(gsl_integration_qag(&F, 0, W(50), 0, 1e-10, 20000, GSL_INTEG_GAUSS61, ws, &in, &err), 0);
+    assert_int_equal(gsl_integration_qag(&F, W(cs[i].fmin), W(cs[i].fmax), 0, 1e-11, 20000,
+                                         GSL_INTEG_GAUSS61, ws, &in, &err), 0);
     assert_rel(rms, sqrt(ir / PI), 1e-6);
     assert_rel(nmv, 6 * RV_Z95 * sqrt(in / PI), 1e-6);
     rv_prep_free(pp);
@@ -136,7 +161,8 @@ static void sweep_matches_single_evaluations(void **state) {
   for (int i = 0; i < 5; i++) {
     double r[2], n[2];
     assert_int_equal(rv_prep_eval(pp, kmh[i], &t, 2, x, r, n, &e), RV_OK);
-    assert_true(r[0] == rms[2 * i] && n[1] == nmv[2 * i + 1]);
+    assert_true(r[0] == rms[2 * i] && r[1] == rms[2 * i + 1]);
+    assert_true(n[0] == nmv[2 * i] && n[1] == nmv[2 * i + 1]);
   }
   assert_error(rv_prep_sweep(pp, kmh, 5, &t, 2, x, rms, NULL, stop_at_half, &calls, &e),
                RV_ECANCEL, &e, "interrupted", NULL);
@@ -160,6 +186,65 @@ static void many_points_and_repeats(void **state) {
   /* the two ends see the most pitch: more than the middle */
   assert_true(r[0] > r[5] && r[9] > r[5]);
   rv_prep_free(pp);
+}
+
+/* A point the cache holds, then one it must evict for: the first point's
+** coefficients stay in place while the second is computed. */
+static void cache_eviction_keeps_points_in_use(void **state) {
+  rv_prep *pp = prep(RV_CASE_DAMPED, 10e6, 0, 50, 0), *fresh = prep(RV_CASE_DAMPED, 10e6, 0, 50, 0);
+  rv_track t = rv_track_good();
+  rv_error e;
+  double fill[8], pair[2], r[8], n[8], want[2], wn[2];
+  (void)state;
+  for (int j = 0; j < 8; j++) fill[j] = 2.0 * j;
+  assert_int_equal(rv_prep_eval(pp, 200, &t, 4, fill, r, n, &e), RV_OK);
+  assert_int_equal(rv_prep_eval(pp, 200, &t, 4, fill + 4, r, n, &e), RV_OK);
+  for (int round = 0; round < 8; round++) {
+    pair[0] = fill[round];              /* cached */
+    pair[1] = 1.0 + round;              /* new: evicts one slot */
+    assert_int_equal(rv_prep_eval(pp, 200, &t, 2, pair, r, n, &e), RV_OK);
+    assert_int_equal(rv_prep_eval(fresh, 200, &t, 1, &pair[0], &want[0], &wn[0], &e), RV_OK);
+    assert_int_equal(rv_prep_eval(fresh, 200, &t, 1, &pair[1], &want[1], &wn[1], &e), RV_OK);
+    assert_true(r[0] == want[0] && r[1] == want[1] && n[0] == wn[0] && n[1] == wn[1]);
+  }
+  rv_prep_free(pp);
+  rv_prep_free(fresh);
+}
+
+static void numerical_range(void **state) {
+  rv_params p;
+  rv_model m;
+  rv_prep *q;
+  rv_track t = rv_track_good();
+  rv_error e;
+  double x = 13.2, r = -1, n = -1;
+  (void)state;
+  /* finite parameters whose products overflow are refused at build */
+  rv_params_default(&p);
+  p.fc = 1e300;
+  assert_error(rv_model_build(&m, &p, &e), RV_EINVAL, &e, "numerical range", NULL);
+  rv_params_default(&p);
+  p.hc = 1e300;
+  assert_error(rv_model_build(&m, &p, &e), RV_EINVAL, &e, "numerical range", "stiffness", NULL);
+  /* far too little damping for the band: refused, naming the resonance */
+  rv_params_default(&p);
+  p.cmc = 53; p.css = 17; p.cps = 13;
+  assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+  assert_int_equal(rv_prep_new(&q, &m, 0, 50, 0, &e), RV_OK);
+  assert_int_equal(rv_prep_nodes(q, 200), 0);
+  assert_error(rv_prep_eval(q, 200, &t, 1, &x, &r, &n, &e), RV_EINVAL, &e, "lightly damped",
+               "carbody", NULL);
+  assert_true(r == -1 && n == -1);
+  rv_prep_free(q);
+  /* a nearly free carbody (overdamped roots near 0 Hz) is still integrated */
+  rv_params_default(&p);
+  p.kss = 3e-11;
+  p.rodcase = RV_CASE_NONE;
+  assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+  assert_int_equal(rv_prep_new(&q, &m, 0, 500, 0, &e), RV_OK);
+  assert_int_equal(rv_prep_eval(q, 200, &t, 1, &x, &r, &n, &e), RV_OK);
+  assert_true(r > 0 && n > 0 && rv_prep_nodes(q, 200) > 0);
+  rv_prep_free(q);
 }
 
 static void bad_input(void **state) {
@@ -213,6 +298,8 @@ static const struct CMUnitTest tests[] = {
   cmocka_unit_test(band_and_track_scaling),
   cmocka_unit_test(sweep_matches_single_evaluations),
   cmocka_unit_test(many_points_and_repeats),
+  cmocka_unit_test(cache_eviction_keeps_points_in_use),
+  cmocka_unit_test(numerical_range),
   cmocka_unit_test(bad_input),
 };
 LIST(grid_tests, tests);

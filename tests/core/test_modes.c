@@ -57,7 +57,7 @@ static void names_and_undamped(void **state) {
     for (int i = 0; i < RV_NDOF; i++) sum += ms.mode[k].energy[i];
     assert_near(sum, 1, 1e-12);
     /* light damping: the undamped frequency is close to the damped one */
-    assert_near(ms.mode[k].f_undamped, ms.mode[k].f, 0.06 * ms.mode[k].f + 0.1);
+    assert_near(ms.mode[k].f_undamped, ms.mode[k].f, 0.015 * ms.mode[k].f);
     if (k > 0) assert_true(ms.f_undamped[k] >= ms.f_undamped[k - 1]);
   }
   /* with zero damping the damped and undamped frequencies agree */

@@ -59,7 +59,7 @@ static void peaks_are_found_refined_and_named(void **state) {
   assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
   assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
   for (int i = 0; i < N; i++) om[i] = W(0.01 * i);
-  rv_response_psd_grid(&r, om, N, ps);
+  assert_int_equal(rv_response_psd_grid(&r, om, N, ps, &e), RV_OK);
   assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
   assert_true(np >= 4 && np <= 64);
   for (size_t k = 0; k < np; k++) {
