@@ -4,6 +4,7 @@
 #   make test       install missing packages, build, run every test (TAP, prove)
 #   make check      test, then the suite under ASan+UBSan and under valgrind
 #   make bench      the benchmarks (per-operation costs)
+#   make docs       regenerate the parameter tables of the man page and README
 #   make install    PREFIX=/usr/local DESTDIR=
 #   SAN=1           build with AddressSanitizer and UndefinedBehaviorSanitizer
 
@@ -36,7 +37,7 @@ ifeq ($(SAN),1)
 else
   BUILD  = build
 endif
-ALL_CFLAGS = $(WARN) $(CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/core \
+ALL_CFLAGS = $(WARN) $(CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/core -Isrc/lua \
              -DRV_LUADIR='"$(DATADIR)/lua"' $(PKG_CFLAGS)
 LIBS     = $(PKG_LIBS) -lm
 
@@ -53,7 +54,7 @@ TESTBIN  = $(BUILD)/test_core
 BENCHBIN = $(BUILD)/bench
 
 .PHONY: all run test check check-san check-valgrind bench install uninstall \
-        deps clean lint
+        deps clean lint docs
 
 all: $(PROGRAM)
 
@@ -125,6 +126,15 @@ uninstall:
 
 lint:
 	mandoc -Tlint -W warning man/railvib.1
+
+# Regenerate the parameter tables of the man page and the README from the
+# program (tests/man.t and tests/docs.t check that they agree).
+docs: $(PROGRAM)
+	man/update-params $(PROGRAM)
+	$(PROGRAM) -E --params-doc markdown > $(BUILD)/params.md
+	awk -v doc=$(BUILD)/params.md '/<!-- params:end -->/ { while ((getline l < doc) > 0) print l; skip = 0 } \
+	  !skip; /<!-- params:begin -->/ { skip = 1 }' README.md > $(BUILD)/README.md
+	mv $(BUILD)/README.md README.md
 
 clean:
 	rm -rf build build-san

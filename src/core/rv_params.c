@@ -34,12 +34,12 @@ enum { R_POS, R_NONNEG, R_AC, R_AB, R_NONE };
   X(hb, "h_b", "m", "traction rod above the bogie's centre of gravity", STORED, 0.2, ">= 0", R_NONNEG) \
   X(EI, "E_c I_c", "N m^2", "carbody flexural rigidity (setting it sets fc)", SETTABLE, 0, "> 0", R_POS) \
   X(zeta_c, "zeta_c", "1", "damping ratio of the bending mode (setting it sets cmc)", SETTABLE, 0, ">= 0", R_NONNEG) \
-  X(mmc, "m_mc", "kg", "modal mass of the bending mode", DERIVED, 0, "derived", R_NONE) \
-  X(kmc, "k_mc", "N/m", "modal stiffness of the bending mode", DERIVED, 0, "derived", R_NONE) \
-  X(eps, "epsilon", "1", "bending shape at the bogie pivots, X(lc1) = X(lc2)", DERIVED, 0, "derived", R_NONE) \
-  X(lambda, "lambda", "1/m", "bending slope at the pivots, X'(lc1) = -X'(lc2)", DERIVED, 0, "derived", R_NONE) \
-  X(beta, "beta", "1/m", "bending wavenumber, beta lc = 4.73004", DERIVED, 0, "derived", R_NONE) \
-  X(gamma, "gamma", "1", "bending shape coefficient", DERIVED, 0, "derived", R_NONE)
+  X(mmc, "m_mc", "kg", "modal mass of the bending mode", DERIVED, 0, "-", R_NONE) \
+  X(kmc, "k_mc", "N/m", "modal stiffness of the bending mode", DERIVED, 0, "-", R_NONE) \
+  X(eps, "epsilon", "1", "bending shape at the bogie pivots, X(lc1) = X(lc2)", DERIVED, 0, "-", R_NONE) \
+  X(lambda, "lambda", "1/m", "bending slope at the pivots, X'(lc1) = -X'(lc2)", DERIVED, 0, "-", R_NONE) \
+  X(beta, "beta", "1/m", "bending wavenumber, beta lc = 4.73004", DERIVED, 0, "-", R_NONE) \
+  X(gamma, "gamma", "1", "bending shape coefficient", DERIVED, 0, "-", R_NONE)
 
 typedef struct rule {
   ptrdiff_t off;            /* offset in rv_params, or -1 */

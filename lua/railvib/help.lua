@@ -1,0 +1,399 @@
+-- railvib.help: the help texts and help() itself.
+--
+--   help()            lists the topics
+--   help "nmv"        one topic (an example in every function's entry)
+--   help(v.nmv)       the topic of a function value
+--   help(v), help(s)  the topic of an object's type
+--   help "ktr"        a parameter: symbol, unit, meaning, default, range
+--                     (generated from the core's parameter table)
+-- Other modules add topics with railvib.addhelp(name, text [, value]).
+
+local M = {}
+local fmt, concat = string.format, table.concat
+
+-- Each topic: a one-line summary, then the text; functions end with an example.
+local topics = {}
+local order = {}
+local byvalue = {}       -- function or type name -> topic
+
+local function add(name, summary, text, group)
+  if topics[name] == nil then order[#order + 1] = name end
+  topics[name] = {summary = summary, text = text, group = group or "other"}
+end
+
+add("vehicle", "make a vehicle (the paper's reference, or with changes)", [[
+vehicle()            the paper's reference vehicle (Table 1), case "damped"
+vehicle{...}         the same with changes: any parameter, and case
+
+A vehicle is an object: read and set parameters as fields, validated at once.
+  v.ktr, v.EI, v.mmc      read (derived ones too)
+  v.ktr = 20e6            set (EI and zeta_c are settable: they set fc and cmc)
+  v.case = "none"         "none", "damped" or "undamped"
+Methods: v:params() v:copy{} v:set{} v:modes() v:rms{} v:nmv{} v:psd{} v:frf{}
+v:sweep{}.  help "params" lists the parameters; help "ktr" explains one.
+A changed parameter rebuilds the model on the next use; repeated calls with the
+same parameters and band reuse the prepared model and are fast.
+
+Example:
+  v = vehicle{ktr = 15e6, case = "undamped"}
+  v.ktr = 20e6
+  print(v)                --> vehicle{case = "undamped", ktr = 20000000}]], "vehicle")
+
+add("params", "the parameter table of a vehicle", [[
+v:params()  ->  a list of {name, symbol, value, unit, meaning, kind, derived,
+range, default}; also p[name] = value and p.case.  It prints as a table, the
+derived ones marked (EI and zeta_c are derived but settable).
+
+Example:
+  p = v:params()
+  p.ktr                   --> 10000000.0
+  p[1].meaning            --> "carbody mass"]], "vehicle")
+
+add("copy", "an independent copy of a vehicle, with changes", [[
+v:copy{changes}  ->  a new vehicle; v is not changed.  The changes are checked
+together, so {lc = 20, ac = 7} works whatever the order.
+
+Example:
+  w = v:copy{ctr = 0}
+  w.ctr, v.ctr            --> 0.0   25000.0]], "vehicle")
+
+add("set", "change several parameters at once", [[
+v:set{changes}  ->  v, with all the changes applied together (or none, if any
+is invalid).
+
+Example:
+  v:set{lc = 20, ac = 7, ab = 1.2}]], "vehicle")
+
+add("case", "the traction-rod case", [[
+v.case = "none" | "damped" | "undamped"
+  none      no traction rod (ktr = ctr = 0 in the matrices)
+  damped    the rod with stiffness ktr and damping ctr (the default)
+  undamped  the rod as a spring: ktr, and ctr = 0
+
+Example:
+  v = vehicle{case = "none"}
+  v:copy{case = "damped"}:rms{speed = 200}]], "vehicle")
+
+add("modes", "natural frequencies, damping ratios, mode shapes", [[
+v:modes()  ->  a list, ascending in frequency, of
+  {f = Hz (damped), zeta =, f_undamped = Hz, name = "carbody bounce" ...,
+   shape = {zc=, thc=, Tc=, zb1=, thb1=, zb2=, thb2=} (real parts, largest 1),
+   energy = {...} (share of kinetic energy per coordinate), index =}
+It prints as a table; m:csv(path) writes it.
+
+Example:
+  m = v:modes()
+  m[1].f, m[1].name       --> 1.176   carbody bounce]], "responses")
+
+add("rms", "RMS carbody acceleration, m/s^2", [[
+v:rms{speed = km/h, at = point, track =, band =}  ->  number (m/s^2)
+  at      "middle" (default), "bogie1", "bogie2", x in [0, lc] m, or a list
+          of them: then one number each, in order (several return values)
+  track, band: help "track", help "band".  df is accepted and ignored (the
+  integral is adaptive, to 1e-6 relative).
+
+Example:
+  v:rms{speed = 200, at = "middle"}     --> 0.0767157
+  a, b = v:rms{speed = 200, at = {"middle", "bogie1"}}]], "responses")
+
+add("nmv", "EN 12299 comfort index NMV (partial vertical)", [[
+v:nmv{speed = km/h, at = point, track =, band =}  ->  number
+NMV = 6 * 1.6449 * the RMS of the Wb- and Wa-weighted acceleration.
+Options as for rms; railvib.comfort(x) gives the EN 12299 words.
+
+Example:
+  v:nmv{speed = 200, at = "bogie1"}     --> 0.751058
+  railvib.comfort(v:nmv{speed = 160})]], "responses")
+
+add("psd", "the acceleration PSD at a point, as a spectrum", [[
+v:psd{speed = km/h, at = point, track =, band =, df =}  ->  spectrum
+Samples Gc(x, omega) in (m/s^2)^2 s/rad at f = fmin, fmin + df, ... fmax Hz
+(df default 0.01 Hz, at most 200001 samples).  help "spectrum" for the object.
+
+Example:
+  s = v:psd{speed = 200, at = "middle"}
+  #s, s.f[2], s.psd[2]
+  s:peaks()]], "responses")
+
+add("spectrum", "the spectrum object that v:psd returns", [[
+#s          the number of samples
+s.f[i]      frequency, Hz          s.psd[i]  Gc, (m/s^2)^2 s/rad
+s.speed (km/h), s.point (the point as given), s.x (m), s.case, s.label,
+s.band, s.df, s.track, s.vehicle (a copy of the vehicle)
+s:at(f)     Gc at f Hz, solved afresh (not interpolated)
+s:peaks()   the local maxima, refined: list of {f =, psd =, mode =, mode_f =}
+s:rms()     s:nmv()   exact over the spectrum's band
+s:csv(path) writes "f_Hz,psd" (atomically: a temporary file, then rename)
+(s:at is the method; the point the spectrum is at is s.point.)
+
+Example:
+  s = v:psd{speed = 200}
+  for _, p in ipairs(s:peaks()) do print(p.f, p.mode) end
+  s:csv("psd.csv")]], "responses")
+
+add("peaks", "the peaks of a spectrum", [[
+s:peaks()  ->  list of {f = Hz, psd =, mode = name, mode_f = Hz}, the local
+maxima of the sampled PSD refined by Brent's method, each with the nearest
+damped mode.  Prints as a table; p:csv(path) writes it.
+
+Example:
+  v:psd{speed = 200, at = "bogie1"}:peaks()]], "responses")
+
+add("frf", "the acceleration FRF at a point", [[
+v:frf{speed = km/h, at = point, band =, df =}  ->  frf object h
+per unit track amplitude, (m/s^2)/m:
+#h; h.f[i] (Hz), h.re[i], h.im[i], h.mag[i], h.phase[i] (rad);
+h:at(f) -> mag, phase, re, im at f Hz;  h:csv(path) writes f_Hz,re,im,mag,phase_rad
+h.speed, h.point, h.x, h.case, h.label, h.band, h.df as for spectra.
+(track is accepted and ignored: the FRF does not depend on it.)
+
+Example:
+  h = v:frf{speed = 200, at = "middle"}
+  h:at(8)]], "responses")
+
+add("sweep", "RMS and NMV over speed and parameters, fast", [[
+v:sweep{speed = axis, <parameter> = axis ..., case = cases, at = points,
+        what = {"rms", "nmv"}, track =, band =, order = {names}}  ->  t
+An axis is a number, {from, to, step} (inclusive, rounding-safe) or
+{values = {a, b, c}}; case = "damped" or {values = {"none", "damped"}}.
+The speed axis is inner: one prepared model per combination of the others.
+  t.speed = {km/h...}; t.params = {"ktr", ...} (outermost first: case, then
+  the parameter table's order, unless order = {...}); t.combos[k] = {ktr =..}
+  (last name fastest); t.at; t.what; t.rms[at][k][j], t.nmv[at][k][j]
+  (at keyed by the string or number given; k combination; j speed).
+It prints as a table; t:csv(path) writes every row.  A long sweep shows a
+progress bar on a terminal; Ctrl-C interrupts it.
+
+Example:
+  t = v:sweep{speed = {10, 200, 1}, ktr = {10e6, 20e6, 1e6},
+              at = {"middle", "bogie1"}, what = {"rms", "nmv"}}
+  t.nmv.middle[1][191]    -- ktr = 10 MN/m, 200 km/h]], "responses")
+
+add("speed", "the speed option", [[
+speed = km/h, a number in [1, 1000] (required by rms, nmv, psd, frf, sweep).
+
+Example:
+  v:rms{speed = 160}]], "options")
+
+add("at", "the point option", [[
+at = "middle" | "bogie1" | "bogie2" | x
+x is the distance from the front end of the carbody in m, in [0, lc];
+bogie1 is x = lc/2 - ac (the leading bogie), bogie2 x = lc/2 + ac.
+rms, nmv and sweep also take a list of points.
+
+Example:
+  v:rms{speed = 200, at = 3.5}]], "options")
+
+add("track", "the track option", [[
+track = "good" (default, A = 2.119e-7 rad m) | "poor" (A = 6.124e-7) | A |
+        {A =, Oc =, Or =} (Omega_c = 0.8246, Omega_r = 0.0206 rad/m by default)
+
+Example:
+  v:nmv{speed = 200, track = "poor"}]], "options")
+
+add("band", "the frequency band option", [[
+band = {fmin, fmax} in Hz, 0 <= fmin < fmax <= 500; default {0, 50}.
+
+Example:
+  v:rms{speed = 200, band = {0, 100}}]], "options")
+
+add("df", "the sample spacing of psd and frf", [[
+df = Hz, the spacing of the samples of v:psd and v:frf (default 0.01 Hz); at
+most 200001 samples over the band.  rms, nmv and sweep accept it and ignore it.
+
+Example:
+  v:psd{speed = 200, df = 0.05}]], "options")
+
+add("what", "what a sweep computes", [[
+what = "rms" | "nmv" | {"rms", "nmv"} (default both).
+
+Example:
+  v:sweep{speed = {100, 200, 50}, what = "nmv"}]], "options")
+
+add("filters", "the EN 12299 filters railvib.ha, railvib.hb, railvib.hab", [[
+railvib.ha(f)   band limiting (Wa)          each -> magnitude, phase (rad)
+railvib.hb(f)   vertical weighting (Wb)     at f Hz (s = i 2 pi f)
+railvib.hab(f)  Ha * Hb, the weighting NMV uses
+
+Example:
+  railvib.hab(5)          --> about 1.07, and the phase
+  railvib.hb(16)]], "library")
+add("ha", "railvib.ha(f): the band-limiting filter (help \"filters\")", nil, "alias")
+add("hab", "railvib.hab(f): Ha * Hb (help \"filters\")", nil, "alias")
+add("track_psd", "the track irregularity spectrum G(omega)", [[
+railvib.track_psd(f, {speed = km/h, track =})  ->  G at omega = 2 pi f, m^2 s/rad.
+
+Example:
+  railvib.track_psd(8, {speed = 200})]], "library")
+add("comfort", "the EN 12299 words for an NMV value", [[
+railvib.comfort(nmv)  ->  "very comfortable" (< 1), "comfortable" (1-2),
+"medium" (2-4), "uncomfortable" (4-5), "very uncomfortable" (> 5).
+
+Example:
+  railvib.comfort(v:nmv{speed = 200})]], "library")
+add("paramdoc", "the parameter table as text", [[
+railvib.paramdoc("markdown" | "man" | "text")  ->  string, generated from the
+core's table (the same as `railvib --params-doc FORMAT`).
+
+Example:
+  print(railvib.paramdoc("text"))]], "library")
+add("railvib", "the library table", [[
+railvib.version, railvib.paramnames, railvib.enums (the strings options take),
+railvib.limits, railvib.vehicle_methods (add your own methods), railvib.ha/hb/
+hab, railvib.track_psd, railvib.comfort, railvib.paraminfo(), railvib.paramdoc,
+railvib.pretty (format, columns), railvib.repl_print, railvib.addhelp.
+
+Example:
+  function railvib.vehicle_methods.bending(v) return v.fc end
+  vehicle():bending()]], "library")
+add("pretty", "printing values", [[
+railvib.pretty.format(v, {depth = 3, items = 60, width = 78})  ->  string
+(sorted keys, compact arrays, safe on cycles, __tostring when present).
+railvib.repl_print(...) is what the prompt uses to show results.
+
+Example:
+  print(railvib.pretty.format({1, 2, {a = 3}}))]], "library")
+
+-- the parameters, from the core's table (never retyped here)
+local function paramtopic(p)
+  local lines = {
+    fmt("symbol %s, unit %s: %s", p.symbol, p.unit, p.meaning),
+  }
+  if p.kind == "stored" then
+    lines[#lines + 1] = fmt("default (the paper's Table 1): %.10g %s; allowed: %s", p.default,
+                            p.unit, p.range)
+  elseif p.kind == "settable" then
+    lines[#lines + 1] = fmt("derived, and settable (allowed: %s)", p.range)
+  else
+    lines[#lines + 1] = "derived, read-only"
+  end
+  lines[#lines + 1] = ""
+  lines[#lines + 1] = "Example:"
+  if p.kind == "derived" then
+    lines[#lines + 1] = fmt("  vehicle().%s", p.name)
+  else
+    lines[#lines + 1] = fmt("  v = vehicle{%s = %.6g}", p.name, p.default or 1)
+    lines[#lines + 1] = fmt("  v.%s", p.name)
+  end
+  if p.name == "hb" then
+    lines[#lines + 1] = ""
+    lines[#lines + 1] = "(railvib.hb(f), the comfort filter, is under help \"filters\".)"
+  end
+  return concat(lines, "\n")
+end
+
+local railvib
+
+function M.setup(rv)
+  railvib = rv
+  for _, p in ipairs(rv.paraminfo()) do
+    if topics[p.name] == nil then
+      add(p.name, fmt("parameter: %s (%s)", p.meaning, p.unit), paramtopic(p), "parameters")
+    end
+  end
+  -- function values back to their topics
+  local vm = rv.vehicle_methods
+  for _, name in ipairs{"params", "copy", "set", "modes", "rms", "nmv", "psd", "frf", "sweep"} do
+    if vm[name] then byvalue[vm[name]] = name end
+  end
+  for _, name in ipairs{"track_psd", "comfort", "paramdoc"} do
+    if rv[name] then byvalue[rv[name]] = name end
+  end
+  for _, name in ipairs{"ha", "hb", "hab"} do
+    if rv[name] then byvalue[rv[name]] = "filters" end
+  end
+  byvalue[rv.vehicle] = "vehicle"
+  byvalue[rv.pretty.format] = "pretty"
+  byvalue[rv.repl_print] = "pretty"
+  byvalue["railvib.vehicle"] = "vehicle"
+  byvalue["railvib.spectrum"] = "spectrum"
+  byvalue["railvib.frf"] = "frf"
+  byvalue["railvib.modes"] = "modes"
+  byvalue["railvib.peaks"] = "peaks"
+  byvalue["railvib.params"] = "params"
+  byvalue["railvib.sweep"] = "sweep"
+end
+
+-- railvib.addhelp(name, text [, value]): a topic from another module
+function M.add(name, text, value)
+  if type(name) ~= "string" or type(text) ~= "string" then
+    error("addhelp: expected a topic name and its text (strings)", 2)
+  end
+  local summary = text:match("^[^\n]*")
+  add(name, summary, text, "more")
+  if value ~= nil then byvalue[value] = name end
+end
+
+local groups = {
+  {"vehicle", "Vehicles"}, {"responses", "Responses"}, {"options", "Options"},
+  {"library", "Library"}, {"more", "More"}, {"parameters", "Parameters"},
+}
+
+local function list()
+  local out = {"railvib " .. (railvib and railvib.version or "") ..
+               " -- help \"topic\" explains one, e.g. help \"nmv\" or help(v.nmv)", ""}
+  for _, g in ipairs(groups) do
+    local names = {}
+    for _, name in ipairs(order) do
+      if topics[name].group == g[1] then names[#names + 1] = name end
+    end
+    if #names > 0 then
+      out[#out + 1] = g[2] .. ":"
+      if g[1] == "parameters" then
+        out[#out + 1] = "  " .. concat(names, " ")
+      else
+        for _, name in ipairs(names) do
+          out[#out + 1] = fmt("  %-10s %s", name, topics[name].summary)
+        end
+      end
+    end
+  end
+  return concat(out, "\n")
+end
+
+local function nearest(name)
+  local best, bd = nil, 3
+  for _, t in ipairs(order) do
+    -- a cheap distance: common prefix and length
+    local d = math.abs(#t - #name)
+    local n = math.min(#t, #name)
+    for i = 1, n do if t:sub(i, i):lower() ~= name:sub(i, i):lower() then d = d + 1 end end
+    if d < bd then best, bd = t, d end
+  end
+  return best
+end
+
+-- The text for a topic name or value, or nil and a message.
+function M.text(x)
+  if x == nil then return list() end
+  local name = x
+  if type(x) ~= "string" then
+    name = byvalue[x]
+    if name == nil then
+      local mt = getmetatable(x)
+      local tn = type(mt) == "table" and rawget(mt, "__name") or type(mt) == "string" and mt
+      name = tn and byvalue[tn] or nil
+    end
+    if name == nil then
+      return nil, "help: no topic for this " .. type(x) .. "; help() lists the topics"
+    end
+  end
+  local t = topics[name]
+  if t and t.text == nil then name, t = "filters", topics.filters end   -- an alias
+  if t == nil then
+    local near = nearest(name)
+    return nil, fmt("help: no topic %q%s; help() lists the topics", name,
+                    near and fmt(" (did you mean %q?)", near) or "")
+  end
+  return name .. " -- " .. t.summary .. "\n\n" .. t.text
+end
+
+function M.help(x)
+  local text, msg = M.text(x)
+  io.stdout:write(text or msg, "\n")
+  io.stdout:flush()
+end
+
+M.topics = topics
+M.order = order
+return M

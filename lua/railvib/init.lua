@@ -1,0 +1,329 @@
+-- railvib: the Lua side of the library.  rvl_open (src/lua/rvl_lib.c) has
+-- registered the C module "railvib.core" before requiring this file.
+--
+-- Makes the globals vehicle, help, plot and railvib, gives result tables
+-- (modes, params, peaks, sweeps) their printing, and loads the plotting
+-- and animation modules when they are installed.
+
+local core = require "railvib.core"
+local pretty = require "railvib.pretty"
+
+local fmt, concat = string.format, table.concat
+
+local railvib = {}
+for k, v in pairs(core) do
+  if type(k) == "string" and k:sub(1, 1) ~= "_" then railvib[k] = v end
+end
+railvib.pretty = pretty
+railvib.repl_print = pretty.repl_print
+
+-- Option names per method, for the REPL's completion.
+do
+  local resp = {"speed", "at", "track", "band", "df"}
+  local sweep = {"speed", "at", "what", "track", "band", "df", "order", "case"}
+  for _, n in ipairs(core.paramnames) do sweep[#sweep + 1] = n end
+  railvib.options = {rms = resp, nmv = resp, psd = resp, frf = resp, sweep = sweep,
+                     track_psd = {"speed", "track"}}
+end
+
+---------------------------------------------------------------- CSV output
+
+local function csvcell(v)
+  if type(v) == "number" then
+    if math.type(v) == "integer" then return tostring(v) end
+    return fmt("%.15g", v)
+  end
+  v = tostring(v)
+  if v:find('[,"\n]') then v = '"' .. v:gsub('"', '""') .. '"' end
+  return v
+end
+
+-- rows: list of lists; written atomically (temp file + rename) by the C side
+local function writecsv(fn, path, header, rows)
+  local out = {concat(header, ",")}
+  for i, r in ipairs(rows) do
+    local cells = {}
+    for j = 1, #header do cells[j] = csvcell(r[j] == nil and "" or r[j]) end
+    out[i + 1] = concat(cells, ",")
+  end
+  out[#out + 1] = ""
+  core._writefile(fn, path, concat(out, "\n"))
+end
+
+local function checkself(fn, self, kind)
+  local mt = getmetatable(self)
+  if type(self) ~= "table" or type(mt) ~= "table" or rawget(mt, "__name") ~= "railvib." .. kind then
+    error(fmt("%s: expected a %s result as self (call it as t:%s(...), with a colon), got %s",
+              fn, kind, fn, type(self)), 3)
+  end
+end
+
+local function checkpath(fn, path)
+  if type(path) ~= "string" then
+    error(fmt("%s: expected a file name, e.g. t:csv(\"out.csv\"), got %s", fn,
+              path == nil and "nil" or type(path)), 3)
+  end
+end
+
+---------------------------------------------------------------- result types
+
+local function numfmt(f) return function(v) return fmt(f, v) end end
+local function g6(v) return fmt("%.6g", v) end
+
+local function records(kind, cols, head)
+  local mt = {__name = "railvib." .. kind}
+  local methods = {}
+  function methods.csv(self, path)
+    checkself("csv", self, kind)
+    checkpath("csv", path)
+    local header, rows = {}, {}
+    for j, c in ipairs(cols) do header[j] = c.key end
+    for i, r in ipairs(self) do
+      local row = {}
+      for j, c in ipairs(cols) do
+        local v = type(r) == "table" and rawget(r, c.key)
+        row[j] = v == nil and "" or v
+      end
+      rows[i] = row
+    end
+    writecsv("csv", path, header, rows)
+    return self
+  end
+  mt.__index = methods
+  mt.__tostring = function(self)
+    local ok, s = pcall(pretty.columns, self, cols, {head = head and head(self)})
+    return ok and s or ("<" .. kind .. ": " .. tostring(s) .. ">")
+  end
+  return mt, methods
+end
+
+local types = {}
+
+types.modes = records("modes", {
+  {key = "index", title = "#"},
+  {key = "f", title = "f (Hz)", fmt = "%.4f"},
+  {key = "zeta", title = "zeta", fmt = "%.4f"},
+  {key = "f_undamped", title = "f undamped", fmt = "%.4f"},
+  {key = "name", title = "mode"},
+})
+
+types.peaks = records("peaks", {
+  {key = "f", title = "f (Hz)", fmt = "%.4f"},
+  {key = "psd", title = "psd ((m/s^2)^2 s/rad)", fmt = "%.5g"},
+  {key = "mode", title = "nearest mode"},
+  {key = "mode_f", title = "mode f (Hz)", fmt = "%.4f"},
+})
+
+types.params = records("params", {
+  {key = "name", title = "name"},
+  {key = "symbol", title = "symbol"},
+  {key = "value", title = "value", fmt = g6},
+  {key = "unit", title = "unit"},
+  {key = "kind", title = "", fmt = function(v)
+     return v == "derived" and "derived" or v == "settable" and "derived, settable" or "" end,
+   align = "l"},
+  {key = "meaning", title = "meaning"},
+}, function(self) return "case: " .. tostring(rawget(self, "case")) end)
+
+-- sweeps: one row per combination and speed
+do
+  local mt = {__name = "railvib.sweep"}
+  local methods = {}
+  mt.__index = methods
+
+  local function pointname(at)
+    return type(at) == "number" and fmt("x=%g", at) or tostring(at)
+  end
+
+  local function layout(t)
+    local cols, params = {}, rawget(t, "params") or {}
+    for _, p in ipairs(params) do
+      cols[#cols + 1] = {key = p, title = p, fmt = p == "case" and nil or g6}
+    end
+    cols[#cols + 1] = {key = "speed", title = "km/h", fmt = "%g"}
+    for _, at in ipairs(rawget(t, "at") or {}) do
+      for _, w in ipairs(rawget(t, "what") or {}) do
+        cols[#cols + 1] = {key = w .. " " .. pointname(at), at = at, what = w,
+                           title = w .. " " .. pointname(at), fmt = w == "rms" and "%.6f" or "%.5f"}
+      end
+    end
+    return cols
+  end
+
+  -- the rows as records, for printing and CSV
+  local function rows(t, limit)
+    local out, combos, speeds = {}, rawget(t, "combos") or {{}}, rawget(t, "speed") or {}
+    local cols = layout(t)
+    for k, combo in ipairs(combos) do
+      for j, s in ipairs(speeds) do
+        if limit and #out >= limit then return out, cols end
+        local r = {speed = s}
+        for _, p in ipairs(rawget(t, "params") or {}) do r[p] = combo[p] end
+        for _, c in ipairs(cols) do
+          if c.what then
+            local byat = rawget(t, c.what)
+            local v = byat and byat[c.at] and byat[c.at][k] and byat[c.at][k][j]
+            r[c.key] = v
+          end
+        end
+        out[#out + 1] = r
+      end
+    end
+    return out, cols
+  end
+
+  mt.__tostring = function(t)
+    local ok, s = pcall(function()
+      local nc, ns = #(rawget(t, "combos") or {}), #(rawget(t, "speed") or {})
+      local list, cols = rows(t, 40)
+      local total = nc * ns
+      local head = fmt("sweep: %d speed%s x %d combination%s (%s)", ns, ns == 1 and "" or "s",
+                       nc, nc == 1 and "" or "s",
+                       #t.params > 0 and concat(t.params, ", ") or "no parameters swept")
+      local text = pretty.columns(list, cols, {head = head})
+      if total > #list then
+        text = text .. fmt("\n... %d more rows (t:csv(path) writes them all)", total - #list)
+      end
+      return text
+    end)
+    return ok and s or ("<sweep: " .. tostring(s) .. ">")
+  end
+
+  function methods.csv(self, path)
+    checkself("csv", self, "sweep")
+    checkpath("csv", path)
+    local list, cols = rows(self)
+    local header, out = {}, {}
+    for j, c in ipairs(cols) do
+      header[j] = c.what and (c.what .. "_" .. pointname(c.at)) or
+                  (c.key == "speed" and "speed_kmh" or c.key)
+    end
+    for i, r in ipairs(list) do
+      local row = {}
+      for j, c in ipairs(cols) do row[j] = r[c.key] == nil and "" or r[c.key] end
+      out[i] = row
+    end
+    writecsv("csv", path, header, out)
+    return self
+  end
+  types.sweep = mt
+end
+
+core._settypes(types)
+railvib.types = types
+
+---------------------------------------------------------------- parameter docs
+
+-- The parameter table (from the core's one table) as man-page or Markdown text.
+function railvib.paramdoc(format)
+  format = format or "markdown"
+  if format ~= "man" and format ~= "markdown" and format ~= "text" then
+    error(fmt('paramdoc: expected "man", "markdown" or "text", got %s',
+              type(format) == "string" and pretty.quote(format) or type(format)), 2)
+  end
+  local info = core.paraminfo()
+  local out = {}
+  local function dflt(p)
+    if p.default == nil then
+      return p.kind == "settable" and "derived, settable" or "derived, read-only"
+    end
+    return fmt("%.10g", p.default)
+  end
+  if format == "markdown" then
+    out[1] = "| name | symbol | unit | default | allowed | meaning |"
+    out[2] = "|---|---|---|---|---|---|"
+    for _, p in ipairs(info) do
+      out[#out + 1] = fmt("| `%s` | `%s` | %s | %s | %s | %s |", p.name, p.symbol, p.unit,
+                          dflt(p), p.range, p.meaning)
+    end
+  elseif format == "man" then
+    local function roff(s)
+      s = s:gsub("\\", "\\e"):gsub("%-", "\\-")
+      if s:match("^[.']") then s = "\\&" .. s end
+      return s
+    end
+    for _, p in ipairs(info) do
+      out[#out + 1] = ".TP"
+      out[#out + 1] = ".B " .. roff(p.name)
+      local d = p.default and ("default " .. fmt("%.10g", p.default) .. "; ") or
+                (p.kind == "settable" and "derived, settable; " or "derived, read-only; ")
+      out[#out + 1] = roff(fmt("%s (%s, %s); %sallowed %s.", p.meaning, p.symbol, p.unit, d,
+                               p.range))
+    end
+  else
+    for _, p in ipairs(info) do
+      out[#out + 1] = fmt("%-7s %-9s %-7s %-20s %s", p.name, p.symbol, p.unit, dflt(p), p.meaning)
+    end
+  end
+  return concat(out, "\n") .. "\n"
+end
+
+---------------------------------------------------------------- help and globals
+
+package.loaded["railvib"] = railvib      -- before plot/animate, which may require it
+_G.railvib = railvib
+_G.vehicle = core.vehicle
+
+local help = require "railvib.help"
+help.setup(railvib)
+railvib.help = help.help
+railvib.addhelp = help.add
+_G.help = help.help
+
+-- The studies' modules, when present.  A broken one must not take the
+-- whole program down: warn and go on.
+local function optional(name)
+  if not package.searchpath("railvib." .. name, package.path) then return nil end
+  local ok, mod = pcall(require, "railvib." .. name)
+  if not ok then
+    io.stderr:write("railvib: warning: railvib.", name, " did not load: ", tostring(mod), "\n")
+    return nil
+  end
+  return mod
+end
+
+local function callable(x)
+  if type(x) == "function" then return x end
+  local mt = type(x) == "table" and getmetatable(x)
+  if type(mt) == "table" and mt.__call then return x end
+  if type(x) == "table" and type(x[1]) ~= "function" then
+    for _, k in ipairs{"plot", "animate"} do
+      if type(rawget(x, k)) == "function" then return rawget(x, k) end
+    end
+  end
+  return nil
+end
+
+local plotmod = optional("plot")
+local plotfn = callable(plotmod)
+if plotfn then
+  railvib.plot = plotfn
+  _G.plot = plotfn
+else
+  _G.plot = function()
+    error("plot: the plotting module (lua/railvib/plot.lua) is not installed", 2)
+  end
+end
+if type(plotmod) == "table" then railvib.plotlib = plotmod end
+
+local animod = optional("animate")
+local anifn = callable(animod)
+if anifn and rawget(railvib.vehicle_methods, "animate") == nil then
+  railvib.vehicle_methods.animate = anifn
+end
+
+-- Help for those modules from their own leading --[[ ... ]] comment, unless
+-- they registered a topic themselves.
+local function modulehelp(name, value)
+  if help.topics[name] or value == nil then return end
+  local path = package.searchpath("railvib." .. name, package.path)
+  local f = path and io.open(path)
+  if not f then return end
+  local text = f:read("a"):match("^%-%-%[%[\n?(.-)%]%]")
+  f:close()
+  if text and #text > 0 then help.add(name, text, value) end
+end
+modulehelp("plot", plotfn)
+modulehelp("animate", rawget(railvib.vehicle_methods, "animate"))
+
+return railvib

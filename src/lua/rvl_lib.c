@@ -1,0 +1,144 @@
+/*
+** rvl_lib.c -- rvl_open and the core module "railvib.core": the
+** constructor, the filters, the parameter table, the hooks init.lua uses.
+*/
+#include <math.h>
+#include <string.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl.h"
+#include "rvl_util.h"
+#include "rvl_opts.h"
+#include "rvl_vehicle.h"
+#include "rvl_response.h"
+#include "rvl_spectrum.h"
+#include "rvl_sweep.h"
+
+volatile sig_atomic_t rvl_interrupted = 0;
+
+static const char *kindname(rv_param_kind k) {
+  return k == RV_PK_STORED ? "stored" : k == RV_PK_SETTABLE ? "settable" : "derived";
+}
+
+/* core.paraminfo() -> list of {name, symbol, unit, meaning, kind, default, range} */
+static int l_paraminfo(lua_State *L) {
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  lua_createtable(L, (int)n, 0);
+  for (size_t i = 0; i < n; i++) {
+    lua_createtable(L, 0, 7);
+    lua_pushstring(L, t[i].name);    lua_setfield(L, -2, "name");
+    lua_pushstring(L, t[i].symbol);  lua_setfield(L, -2, "symbol");
+    lua_pushstring(L, t[i].unit);    lua_setfield(L, -2, "unit");
+    lua_pushstring(L, t[i].meaning); lua_setfield(L, -2, "meaning");
+    lua_pushstring(L, kindname(t[i].kind)); lua_setfield(L, -2, "kind");
+    lua_pushstring(L, t[i].range);   lua_setfield(L, -2, "range");
+    if (t[i].kind == RV_PK_STORED) {
+      lua_pushnumber(L, t[i].deflt);
+      lua_setfield(L, -2, "default");
+    }
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+  }
+  return 1;
+}
+
+/* core._settypes{modes = mt, ...}: the metatables of result tables */
+static int l_settypes(lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_settop(L, 1);
+  lua_setfield(L, LUA_REGISTRYINDEX, "railvib.types");
+  return 0;
+}
+
+/* core._writefile(fn, path, data): the atomic write, for Lua-side CSVs */
+static int l_writefile(lua_State *L) {
+  const char *fn = luaL_checkstring(L, 1);
+  size_t len;
+  const char *data;
+  if (lua_type(L, 2) != LUA_TSTRING) {
+    const char *got = rvl_describe(L, 2);
+    return luaL_error(L, "%s: expected a file name, e.g. t:csv(\"out.csv\"), got %s", fn, got);
+  }
+  data = luaL_checklstring(L, 3, &len);
+  rvl_writefile(L, fn, lua_tostring(L, 2), data, len);
+  return 0;
+}
+
+/* core._interrupted(): consume a pending interrupt (for Lua-side loops) */
+static int l_interrupted(lua_State *L) {
+  rvl_checkinterrupt(L);
+  return 0;
+}
+
+static void setlist(lua_State *L, const char *field, const char *const *s) {
+  lua_newtable(L);
+  for (int i = 0; s[i]; i++) {
+    lua_pushstring(L, s[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, field);
+}
+
+static int luaopen_core(lua_State *L) {
+  static const luaL_Reg fns[] = {
+    {"vehicle", rvl_vehicle_new}, {"ha", rvl_filter_ha}, {"hb", rvl_filter_hb},
+    {"hab", rvl_filter_hab}, {"track_psd", rvl_track_psd}, {"comfort", rvl_comfort}, {"shape", rvl_shape},
+    {"paraminfo", l_paraminfo}, {"_settypes", l_settypes}, {"_writefile", l_writefile},
+    {"_interrupted", l_interrupted}, {NULL, NULL}
+  };
+  static const char *const cases[] = {"none", "damped", "undamped", NULL};
+  static const char *const ats[] = {"middle", "bogie1", "bogie2", NULL};
+  static const char *const tracks[] = {"good", "poor", NULL};
+  static const char *const whats[] = {"rms", "nmv", NULL};
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  rvl_util_register(L);
+  luaL_newlib(L, fns);
+  rvl_vehicle_register(L);              /* pushes the method table */
+  lua_setfield(L, -2, "vehicle_methods");
+  rvl_response_register(L);
+  rvl_spectrum_register(L);
+  rvl_sweep_register(L);
+  lua_pushliteral(L, RAILVIB_VERSION);
+  lua_setfield(L, -2, "version");
+  lua_createtable(L, (int)n, 0);
+  for (size_t i = 0; i < n; i++) {
+    lua_pushstring(L, t[i].name);
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+  }
+  lua_setfield(L, -2, "paramnames");
+  lua_newtable(L);
+  setlist(L, "case", cases);
+  setlist(L, "at", ats);
+  setlist(L, "track", tracks);
+  setlist(L, "what", whats);
+  lua_setfield(L, -2, "enums");
+  lua_createtable(L, 0, 8);
+  lua_pushnumber(L, RV_SPEED_MIN);      lua_setfield(L, -2, "speed_min");
+  lua_pushnumber(L, RV_SPEED_MAX);      lua_setfield(L, -2, "speed_max");
+  lua_pushnumber(L, RV_FMAX_LIMIT);     lua_setfield(L, -2, "fmax_limit");
+  lua_pushnumber(L, RVL_FMAX_DEFAULT);  lua_setfield(L, -2, "fmax");
+  lua_pushnumber(L, RVL_FMIN_DEFAULT);  lua_setfield(L, -2, "fmin");
+  lua_pushnumber(L, RVL_DF_DEFAULT);    lua_setfield(L, -2, "df");
+  lua_pushinteger(L, RVL_MAXSAMPLES);   lua_setfield(L, -2, "max_samples");
+  lua_pushnumber(L, RV_TRACK_A_GOOD);   lua_setfield(L, -2, "A_good");
+  lua_pushnumber(L, RV_TRACK_A_POOR);   lua_setfield(L, -2, "A_poor");
+  lua_setfield(L, -2, "limits");
+  return 1;
+}
+
+static int open_all(lua_State *L) {
+  luaL_requiref(L, "railvib.core", luaopen_core, 0);
+  lua_pop(L, 1);
+  lua_getglobal(L, "require");
+  if (!lua_isfunction(L, -1))
+    return luaL_error(L, "railvib: the package library is not open (call luaL_openlibs first)");
+  lua_pushliteral(L, "railvib");
+  lua_call(L, 1, 0);
+  return 0;
+}
+
+int rvl_open(lua_State *L) {
+  lua_pushcfunction(L, open_all);
+  return lua_pcall(L, 0, 0, 0);
+}

@@ -1,0 +1,202 @@
+/*
+** rvl_opts.c -- reading and checking the options shared by the responses.
+*/
+#include <math.h>
+#include <string.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl_util.h"
+#include "rvl_opts.h"
+
+static const char *const pointnames[] = {"middle", "bogie1", "bogie2"};
+
+double rvl_opt_speed(lua_State *L, int vidx, const char *fn, int required) {
+  char exp[96];
+  double kmh;
+  snprintf(exp, sizeof exp, "a speed in km/h, a number in [%g, %g]", RV_SPEED_MIN, RV_SPEED_MAX);
+  if (lua_isnil(L, vidx)) {
+    if (required)
+      luaL_error(L, "%s: option 'speed' is required: %s (e.g. speed = 200)", fn, exp);
+    return 0;
+  }
+  if (lua_type(L, vidx) != LUA_TNUMBER) rvl_opterror(L, fn, "speed", exp, vidx);
+  kmh = lua_tonumber(L, vidx);
+  if (rv_speed_check(kmh, NULL) != RV_OK) rvl_opterror(L, fn, "speed", exp, vidx);
+  return kmh;
+}
+
+static double trackfield(lua_State *L, int tidx, const char *fn, const char *key,
+                         double deflt) {
+  double x = 0;
+  char opt[32];
+  if (lua_getfield(L, tidx, key) == LUA_TNIL) {
+    lua_pop(L, 1);
+    return deflt;
+  }
+  snprintf(opt, sizeof opt, "track.%s", key);
+  if (lua_type(L, -1) != LUA_TNUMBER || !(isfinite(x = lua_tonumber(L, -1)) && x > 0))
+    rvl_opterror(L, fn, opt, "a finite number > 0", -1);
+  lua_pop(L, 1);
+  return x;
+}
+
+void rvl_opt_track(lua_State *L, int vidx, const char *fn, rv_track *t) {
+  static const char exp[] =
+    "\"good\", \"poor\", a number A > 0 (rad m) or a table {A =, Oc =, Or =}";
+  vidx = lua_absindex(L, vidx);
+  *t = rv_track_good();
+  switch (lua_type(L, vidx)) {
+    case LUA_TNIL: return;
+    case LUA_TSTRING:
+      if (rv_track_named(lua_tostring(L, vidx), t, NULL) != RV_OK)
+        rvl_opterror(L, fn, "track", exp, vidx);
+      return;
+    case LUA_TNUMBER:
+      t->A = lua_tonumber(L, vidx);
+      if (rv_track_check(t, NULL) != RV_OK) rvl_opterror(L, fn, "track", exp, vidx);
+      return;
+    case LUA_TTABLE: {
+      static const char *const keys[] = {"A", "Oc", "Or", NULL};
+      lua_pushnil(L);
+      while (lua_next(L, vidx) != 0) {
+        int ok = 0;
+        if (lua_type(L, -2) == LUA_TSTRING)
+          for (int i = 0; keys[i]; i++) ok |= strcmp(lua_tostring(L, -2), keys[i]) == 0;
+        if (!ok) {
+          const char *got = rvl_describe(L, -2);
+          luaL_error(L, "%s: option 'track': unknown field %s; allowed: A, Oc, Or", fn, got);
+        }
+        lua_pop(L, 1);
+      }
+      t->A = trackfield(L, vidx, fn, "A", RV_TRACK_A_GOOD);
+      t->Oc = trackfield(L, vidx, fn, "Oc", RV_TRACK_OC);
+      t->Or = trackfield(L, vidx, fn, "Or", RV_TRACK_OR);
+      return;
+    }
+    default:
+      rvl_opterror(L, fn, "track", exp, vidx);
+  }
+}
+
+void rvl_opt_band(lua_State *L, int vidx, const char *fn, double *fmin, double *fmax) {
+  char exp[96];
+  rv_error e;
+  double f[2];
+  vidx = lua_absindex(L, vidx);
+  *fmin = RVL_FMIN_DEFAULT;
+  *fmax = RVL_FMAX_DEFAULT;
+  if (lua_isnil(L, vidx)) return;
+  snprintf(exp, sizeof exp, "a table {fmin, fmax} in Hz with 0 <= fmin < fmax <= %g",
+           RV_FMAX_LIMIT);
+  if (!lua_istable(L, vidx) || lua_rawlen(L, vidx) != 2) rvl_opterror(L, fn, "band", exp, vidx);
+  for (int i = 0; i < 2; i++) {
+    lua_rawgeti(L, vidx, i + 1);
+    if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(f[i] = lua_tonumber(L, -1))) {
+      const char *got = rvl_describe(L, -1);
+      luaL_error(L, "%s: option 'band': expected %s, got %s as %s", fn, exp, got,
+                 i ? "fmax" : "fmin");
+    }
+    lua_pop(L, 1);
+  }
+  if (rv_band_check(f[0], f[1], &e) != RV_OK)
+    luaL_error(L, "%s: option 'band': expected %s, got {%s, %s} (%s)", fn, exp,
+               rvl_pushnum(L, f[0]), rvl_pushnum(L, f[1]), e.msg);
+  *fmin = f[0];
+  *fmax = f[1];
+}
+
+size_t rvl_nsamples(double fmin, double fmax, double df) {
+  double k = (fmax - fmin) / df;
+  /* a spacing that divides the band to rounding includes fmax */
+  return (size_t)floor(k + 1e-9 * (k + 1)) + 1;
+}
+
+double rvl_opt_df(lua_State *L, int vidx, const char *fn, double fmin, double fmax) {
+  char exp[160];
+  double df, lo = (fmax - fmin) / (RVL_MAXSAMPLES - 1);
+  snprintf(exp, sizeof exp,
+           "a spacing in Hz, a number in [%g, %g] (at most %d samples over the band)", lo,
+           fmax - fmin, RVL_MAXSAMPLES);
+  if (lua_isnil(L, vidx)) {
+    df = RVL_DF_DEFAULT;
+    return df < lo ? lo : df;
+  }
+  if (lua_type(L, vidx) != LUA_TNUMBER) rvl_opterror(L, fn, "df", exp, vidx);
+  df = lua_tonumber(L, vidx);
+  if (!(isfinite(df) && df > 0 && df <= fmax - fmin &&
+        rvl_nsamples(fmin, fmax, df) <= RVL_MAXSAMPLES))
+    rvl_opterror(L, fn, "df", exp, vidx);
+  return df;
+}
+
+static void pointerror(lua_State *L, int vidx, const char *fn, const rv_model *m,
+                       const char *extra) {
+  char exp[160];
+  snprintf(exp, sizeof exp, "\"middle\", \"bogie1\", \"bogie2\" or a number in [0, %g]%s",
+           m->p.lc, extra);
+  rvl_opterror(L, fn, "at", exp, vidx);
+}
+
+static void onepoint(lua_State *L, int vidx, const char *fn, const rv_model *m,
+                     rvl_point *pt, const char *extra) {
+  pt->name = NULL;
+  if (lua_type(L, vidx) == LUA_TSTRING) {
+    const char *s = lua_tostring(L, vidx);
+    for (int i = 0; i < 3; i++)
+      if (strcmp(s, pointnames[i]) == 0) pt->name = pointnames[i];
+    if (pt->name == NULL || rv_point_named(m, pt->name, &pt->x, NULL) != RV_OK)
+      pointerror(L, vidx, fn, m, extra);
+    return;
+  }
+  if (lua_type(L, vidx) != LUA_TNUMBER) pointerror(L, vidx, fn, m, extra);
+  pt->x = lua_tonumber(L, vidx);
+  if (rv_model_check_x(m, pt->x, NULL) != RV_OK) pointerror(L, vidx, fn, m, extra);
+}
+
+void rvl_opt_point(lua_State *L, int vidx, const char *fn, const rv_model *m,
+                   rvl_point *pt) {
+  vidx = lua_absindex(L, vidx);
+  if (lua_isnil(L, vidx)) {
+    pt->name = pointnames[0];
+    rv_point_named(m, pt->name, &pt->x, NULL);
+    return;
+  }
+  onepoint(L, vidx, fn, m, pt, lua_istable(L, vidx) ? " (one point, not a list)" : "");
+}
+
+size_t rvl_opt_points(lua_State *L, int vidx, const char *fn, const rv_model *m,
+                      rvl_point *pts) {
+  size_t n;
+  vidx = lua_absindex(L, vidx);
+  if (!lua_istable(L, vidx)) {
+    rvl_opt_point(L, vidx, fn, m, &pts[0]);
+    return 1;
+  }
+  n = lua_rawlen(L, vidx);
+  if (n == 0 || n > RVL_MAXPOINTS) {
+    char exp[200];
+    snprintf(exp, sizeof exp,
+             "a point (\"middle\", \"bogie1\", \"bogie2\" or a number in [0, %g]) or a list "
+             "of 1 to %d of them", m->p.lc, RVL_MAXPOINTS);
+    rvl_opterror(L, fn, "at", exp, vidx);
+  }
+  for (size_t i = 0; i < n; i++) {
+    lua_rawgeti(L, vidx, (lua_Integer)i + 1);
+    onepoint(L, -1, fn, m, &pts[i], " in the list");
+    lua_pop(L, 1);
+  }
+  return n;
+}
+
+rv_status rvl_point_resolve(const rvl_point *pt, const rv_model *m, double *x,
+                            rv_error *e) {
+  if (pt->name) return rv_point_named(m, pt->name, x, e);
+  *x = pt->x;
+  return rv_model_check_x(m, pt->x, e);
+}
+
+void rvl_pushpoint(lua_State *L, const rvl_point *pt) {
+  if (pt->name) lua_pushstring(L, pt->name);
+  else if (pt->x == floor(pt->x) && fabs(pt->x) < 1e15) lua_pushinteger(L, (lua_Integer)pt->x);
+  else lua_pushnumber(L, pt->x);
+}

@@ -1,0 +1,46 @@
+/*
+** rvl_opts.h -- the options shared by the responses: speed, at, track,
+** band, df.  Each reader takes the option's value at vidx (nil when
+** absent), checks it and raises a message naming fn, the option, what is
+** allowed and what was given.
+*/
+#ifndef RVL_OPTS_H
+#define RVL_OPTS_H
+
+#include <stddef.h>
+#include <lua.h>
+#include "railvib.h"
+
+#define RVL_FMIN_DEFAULT 0.0
+#define RVL_FMAX_DEFAULT 50.0
+#define RVL_DF_DEFAULT 0.01       /* Hz: resolves the bending and bogie peaks */
+#define RVL_MAXSAMPLES 200001     /* bounds a spectrum's memory (a few MB) */
+#define RVL_MAXPOINTS 64          /* points in one 'at' list */
+
+/* A carbody point as the user gave it: a name or a position. */
+typedef struct rvl_point {
+  double x;                       /* m, resolved on a model */
+  const char *name;               /* "middle", "bogie1", "bogie2" or NULL */
+} rvl_point;
+
+double rvl_opt_speed(lua_State *L, int vidx, const char *fn, int required);
+void rvl_opt_track(lua_State *L, int vidx, const char *fn, rv_track *t);
+void rvl_opt_band(lua_State *L, int vidx, const char *fn, double *fmin, double *fmax);
+double rvl_opt_df(lua_State *L, int vidx, const char *fn, double fmin, double fmax);
+/* One point (default "middle"); a list is an error. */
+void rvl_opt_point(lua_State *L, int vidx, const char *fn, const rv_model *m,
+                   rvl_point *pt);
+/* One point or a list of them; returns how many (at most RVL_MAXPOINTS). */
+size_t rvl_opt_points(lua_State *L, int vidx, const char *fn, const rv_model *m,
+                      rvl_point *pts);
+/* Resolve a point on a (possibly different) model, e.g. in a sweep over lc. */
+rv_status rvl_point_resolve(const rvl_point *pt, const rv_model *m, double *x,
+                            rv_error *e);
+/* Push a point as given: its name or its position. */
+void rvl_pushpoint(lua_State *L, const rvl_point *pt);
+
+/* The number of samples of [fmin, fmax] at spacing df, fmax included when
+** it falls on the grid (to rounding). */
+size_t rvl_nsamples(double fmin, double fmax, double df);
+
+#endif

@@ -1,0 +1,164 @@
+/*
+** rvl_response.c -- modes, RMS and NMV of a vehicle, the comfort filters
+** and the track spectrum.
+*/
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl_util.h"
+#include "rvl_opts.h"
+#include "rvl_vehicle.h"
+#include "rvl_response.h"
+
+#define TWO_PI 6.283185307179586
+
+static const char *const shapenames[RV_NDOF] = {"zc", "thc", "Tc", "zb1", "thb1", "zb2", "thb2"};
+
+/* v:modes(): {f =, zeta =, f_undamped =, name =, shape = {...}, energy = {...}} */
+static int v_modes(lua_State *L) {
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, "modes");
+  const rv_modes *ms;
+  if (!lua_isnone(L, 2)) return luaL_error(L, "modes: takes no arguments (call v:modes())");
+  ms = rvl_vehicle_modes(L, v, "modes");
+  lua_createtable(L, ms->n, 0);
+  for (int i = 0; i < ms->n; i++) {
+    const rv_mode *md = &ms->mode[i];
+    lua_createtable(L, 0, 8);
+    lua_pushinteger(L, i + 1);       lua_setfield(L, -2, "index");
+    lua_pushnumber(L, md->f);        lua_setfield(L, -2, "f");
+    lua_pushnumber(L, md->zeta);     lua_setfield(L, -2, "zeta");
+    lua_pushnumber(L, md->f_undamped); lua_setfield(L, -2, "f_undamped");
+    lua_pushstring(L, md->name);     lua_setfield(L, -2, "name");
+    lua_createtable(L, 0, RV_NDOF);
+    for (int k = 0; k < RV_NDOF; k++) {
+      lua_pushnumber(L, creal(md->shape[k]));
+      lua_setfield(L, -2, shapenames[k]);
+    }
+    lua_setfield(L, -2, "shape");
+    lua_createtable(L, 0, RV_NDOF);
+    for (int k = 0; k < RV_NDOF; k++) {
+      lua_pushnumber(L, cimag(md->shape[k]));
+      lua_setfield(L, -2, shapenames[k]);
+    }
+    lua_setfield(L, -2, "shape_im");
+    lua_createtable(L, 0, RV_NDOF);
+    for (int k = 0; k < RV_NDOF; k++) {
+      lua_pushnumber(L, md->energy[k]);
+      lua_setfield(L, -2, shapenames[k]);
+    }
+    lua_setfield(L, -2, "energy");
+    lua_rawseti(L, -2, i + 1);
+  }
+  rvl_settype(L, -1, "modes");
+  return 1;
+}
+
+static int responsefn(lua_State *L, const char *fn, int nmv) {
+  static const char *const allowed[] = {"speed", "at", "track", "band", "df", NULL};
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, fn);
+  const rv_model *m;
+  rvl_point pts[RVL_MAXPOINTS];
+  double x[RVL_MAXPOINTS], out[RVL_MAXPOINTS], kmh, fmin, fmax;
+  rv_track t;
+  size_t n;
+  rv_prep *pp;
+  rv_error e = {RV_OK, ""};
+  char example[64];
+  snprintf(example, sizeof example, "v:%s{speed = 200, at = \"middle\"}", fn);
+  if (!rvl_checkopts(L, 2, fn, example, allowed, NULL))
+    return luaL_error(L, "%s: expected a table of options, e.g. %s", fn, example);
+  lua_settop(L, 2);
+  m = rvl_vehicle_model(L, v, fn);
+  lua_getfield(L, 2, "speed"); kmh = rvl_opt_speed(L, -1, fn, 1);
+  lua_getfield(L, 2, "at");    n = rvl_opt_points(L, -1, fn, m, pts);
+  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, fn, &t);
+  lua_getfield(L, 2, "band");  rvl_opt_band(L, -1, fn, &fmin, &fmax);
+  lua_getfield(L, 2, "df");    (void)rvl_opt_df(L, -1, fn, fmin, fmax);
+  for (size_t i = 0; i < n; i++) x[i] = pts[i].x;
+  pp = rvl_vehicle_prep(L, v, fmin, fmax, fn);
+  if (rv_prep_eval(pp, kmh, &t, n, x, nmv ? NULL : out, nmv ? out : NULL, &e) != RV_OK)
+    return rvl_coreerror(L, fn, &e);
+  lua_settop(L, 0);
+  luaL_checkstack(L, (int)n, fn);
+  for (size_t i = 0; i < n; i++) lua_pushnumber(L, out[i]);
+  return (int)n;
+}
+
+static int v_rms(lua_State *L) { return responsefn(L, "rms", 0); }
+static int v_nmv(lua_State *L) { return responsefn(L, "nmv", 1); }
+
+static double checkfreq(lua_State *L, int idx, const char *fn) {
+  double f = 0;
+  if (lua_type(L, idx) != LUA_TNUMBER || !(isfinite(f = lua_tonumber(L, idx)) && f >= 0)) {
+    const char *got = rvl_describe(L, idx);
+    luaL_error(L, "%s: expected a frequency in Hz, a finite number >= 0, got %s", fn, got);
+  }
+  return f;
+}
+
+static int filter(lua_State *L, const char *fn, double complex (*h)(double)) {
+  double complex H = h(TWO_PI * checkfreq(L, 1, fn));
+  lua_pushnumber(L, cabs(H));
+  lua_pushnumber(L, carg(H));
+  return 2;
+}
+
+int rvl_filter_ha(lua_State *L) { return filter(L, "ha", rv_filter_ha); }
+int rvl_filter_hb(lua_State *L) { return filter(L, "hb", rv_filter_hb); }
+int rvl_filter_hab(lua_State *L) { return filter(L, "hab", rv_filter_hab); }
+
+/* railvib.track_psd(f, {speed =, track =}) -> G(omega), m^2 s/rad */
+int rvl_track_psd(lua_State *L) {
+  static const char *const allowed[] = {"speed", "track", NULL};
+  double f = checkfreq(L, 1, "track_psd"), kmh;
+  rv_track t;
+  if (!rvl_checkopts(L, 2, "track_psd", "railvib.track_psd(8, {speed = 200})", allowed, NULL))
+    return luaL_error(L, "track_psd: expected options {speed =, track =} after the frequency, "
+                         "e.g. railvib.track_psd(8, {speed = 200})");
+  lua_settop(L, 2);
+  lua_getfield(L, 2, "speed"); kmh = rvl_opt_speed(L, -1, "track_psd", 1);
+  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, "track_psd", &t);
+  lua_pushnumber(L, rv_track_psd(&t, TWO_PI * f, RV_KMH(kmh)));
+  return 1;
+}
+
+/* railvib.shape(v, x) -> X(x), the bending shape of v's carbody at x m */
+int rvl_shape(lua_State *L) {
+  rvl_vehicle *v = luaL_testudata(L, 1, RVL_VEHICLE);
+  const rv_model *m;
+  double x = 0;
+  rv_error e = {RV_OK, ""};
+  if (v == NULL) {
+    const char *got = rvl_describe(L, 1);
+    return luaL_error(L, "shape: expected a vehicle and a position, e.g. railvib.shape(v, 3.7), got %s",
+                      got);
+  }
+  m = rvl_vehicle_model(L, v, "shape");
+  if (lua_type(L, 2) != LUA_TNUMBER || rv_model_check_x(m, x = lua_tonumber(L, 2), &e) != RV_OK) {
+    const char *got = rvl_describe(L, 2);
+    return luaL_error(L, "shape: expected a position x in [0, %s] m, got %s", rvl_pushnum(L, m->p.lc),
+                      got);
+  }
+  lua_pushnumber(L, rv_model_X(m, x));
+  return 1;
+}
+
+/* railvib.comfort(nmv) -> "very comfortable" ... */
+int rvl_comfort(lua_State *L) {
+  double x = 0;
+  if (lua_type(L, 1) != LUA_TNUMBER || !(isfinite(x = lua_tonumber(L, 1)) && x >= 0)) {
+    const char *got = rvl_describe(L, 1);
+    return luaL_error(L, "comfort: expected an NMV value, a finite number >= 0, got %s", got);
+  }
+  lua_pushstring(L, rv_comfort_scale(x));
+  return 1;
+}
+
+void rvl_response_register(lua_State *L) {
+  static const luaL_Reg methods[] = {
+    {"modes", v_modes}, {"rms", v_rms}, {"nmv", v_nmv}, {NULL, NULL}
+  };
+  rvl_vehicle_addmethods(L, methods);
+}

@@ -1,0 +1,392 @@
+/*
+** rvl_spectrum.c -- spectrum and FRF objects.  A sample set is one
+** userdata (header and columns together), so the GC owns all of it; the
+** Lua tables s.f, s.psd ... are made on first use and kept in its user
+** values.
+*/
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl.h"
+#include "rvl_util.h"
+#include "rvl_opts.h"
+#include "rvl_vehicle.h"
+#include "rvl_spectrum.h"
+
+#define TWO_PI 6.283185307179586
+#define CHUNK 512                 /* samples between interrupt checks */
+#define NUV 6                     /* five cached columns, then the label */
+
+enum { K_PSD, K_FRF };
+
+typedef struct sampled {
+  int kind;
+  rv_response r;            /* model, V, track, x */
+  double kmh, fmin, fmax, df;
+  rvl_point at;             /* as given (name points at a static string) */
+  size_t n;
+  double data[];            /* columns of n: f, psd  |  f, re, im */
+} sampled;
+
+static const char *const psdcols[] = {"f", "psd", NULL};
+static const char *const frfcols[] = {"f", "re", "im", "mag", "phase", NULL};
+
+static const char *tname(int kind) { return kind == K_PSD ? RVL_SPECTRUM : RVL_FRF; }
+
+static sampled *checksampled(lua_State *L, int idx, int kind, const char *fn) {
+  sampled *s = luaL_testudata(L, idx, tname(kind));
+  if (s == NULL) {
+    const char *got = rvl_describe(L, idx);
+    luaL_error(L, "%s: expected a %s as self (call it as %s:%s(...), with a colon), got %s",
+               fn, kind == K_PSD ? "spectrum" : "frf", kind == K_PSD ? "s" : "h", fn, got);
+  }
+  return s;
+}
+
+void rvl_pushlabel(lua_State *L, const rv_params *p) {
+  char buf[128];
+  size_t n;
+  double dctr = 0;
+  const rv_param_info *t = rv_param_table(&n);
+  for (size_t i = 0; i < n; i++)
+    if (strcmp(t[i].name, "ctr") == 0) dctr = t[i].deflt;
+  if (p->rodcase == RV_CASE_NONE) snprintf(buf, sizeof buf, "none");
+  else if (p->rodcase == RV_CASE_DAMPED && p->ctr != dctr)
+    snprintf(buf, sizeof buf, "damped, ktr=%g MN/m, ctr=%g kN s/m", p->ktr / 1e6, p->ctr / 1e3);
+  else
+    snprintf(buf, sizeof buf, "%s, ktr=%g MN/m", rv_case_name(p->rodcase), p->ktr / 1e6);
+  lua_pushstring(L, buf);
+}
+
+/* v:psd{} and v:frf{}: the shared part */
+static int make(lua_State *L, int kind) {
+  static const char *const allowed[] = {"speed", "at", "track", "band", "df", NULL};
+  const char *fn = kind == K_PSD ? "psd" : "frf";
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, fn);
+  const rv_model *m;
+  rvl_point at;
+  rv_track t;
+  double kmh, fmin, fmax, df;
+  size_t n, ncol = kind == K_PSD ? 2 : 3;
+  sampled *s;
+  rv_error e = {RV_OK, ""};
+  char example[64];
+  snprintf(example, sizeof example, "v:%s{speed = 200, at = \"middle\"}", fn);
+  if (!rvl_checkopts(L, 2, fn, example, allowed, NULL))
+    return luaL_error(L, "%s: expected a table of options, e.g. %s", fn, example);
+  lua_settop(L, 2);
+  m = rvl_vehicle_model(L, v, fn);
+  lua_getfield(L, 2, "speed"); kmh = rvl_opt_speed(L, -1, fn, 1);
+  lua_getfield(L, 2, "at");    rvl_opt_point(L, -1, fn, m, &at);
+  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, fn, &t);
+  lua_getfield(L, 2, "band");  rvl_opt_band(L, -1, fn, &fmin, &fmax);
+  lua_getfield(L, 2, "df");    df = rvl_opt_df(L, -1, fn, fmin, fmax);
+  lua_settop(L, 2);
+  n = rvl_nsamples(fmin, fmax, df);
+  s = lua_newuserdatauv(L, sizeof *s + ncol * n * sizeof(double), NUV);
+  s->kind = kind;
+  s->kmh = kmh;
+  s->fmin = fmin;
+  s->fmax = fmax;
+  s->df = df;
+  s->at = at;
+  s->n = n;
+  if (rv_response_init(&s->r, m, kmh, &t, at.x, &e) != RV_OK) return rvl_coreerror(L, fn, &e);
+  {
+    double *f = s->data, *c1 = s->data + n, *c2 = s->data + 2 * n;
+    double om[CHUNK];
+    for (size_t i = 0; i < n; i++) f[i] = i + 1 == n && fabs(fmin + i * df - fmax) < 1e-9 * df
+                                              ? fmax : fmin + (double)i * df;
+    for (size_t i0 = 0; i0 < n; i0 += CHUNK) {
+      size_t k = n - i0 < CHUNK ? n - i0 : CHUNK;
+      rvl_checkinterrupt(L);
+      for (size_t i = 0; i < k; i++) om[i] = TWO_PI * f[i0 + i];
+      if (kind == K_PSD) {
+        if (rv_response_psd_grid(&s->r, om, k, c1 + i0, &e) != RV_OK)
+          return rvl_coreerror(L, fn, &e);
+      } else {
+        for (size_t i = 0; i < k; i++) {
+          double complex H;
+          if (rv_frf_point(&s->r.m, om[i], s->r.V, s->r.x, &H, &e) != RV_OK)
+            return rvl_coreerror(L, fn, &e);
+          c1[i0 + i] = creal(H);
+          c2[i0 + i] = cimag(H);
+        }
+      }
+    }
+  }
+  luaL_setmetatable(L, tname(kind));
+  /* the label, kept as a user value */
+  rvl_pushlabel(L, &s->r.m.p);
+  lua_setiuservalue(L, -2, NUV);
+  return 1;
+}
+
+static int v_psd(lua_State *L) { return make(L, K_PSD); }
+static int v_frf(lua_State *L) { return make(L, K_FRF); }
+
+static int colindex(const char *const *cols, const char *key) {
+  for (int i = 0; cols[i]; i++)
+    if (strcmp(cols[i], key) == 0) return i;
+  return -1;
+}
+
+static double colvalue(const sampled *s, int c, size_t i) {
+  const double *d = s->data;
+  size_t n = s->n;
+  if (c <= 2) return d[c * n + i];
+  if (c == 3) return cabs(d[n + i] + I * d[2 * n + i]);
+  return carg(d[n + i] + I * d[2 * n + i]);
+}
+
+/* The column as a Lua table, made once. */
+static void pushcolumn(lua_State *L, int idx, sampled *s, int c) {
+  if (lua_getiuservalue(L, idx, c + 1) == LUA_TTABLE) return;
+  lua_pop(L, 1);
+  lua_createtable(L, (int)s->n, 0);
+  for (size_t i = 0; i < s->n; i++) {
+    lua_pushnumber(L, colvalue(s, c, i));
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+  }
+  lua_pushvalue(L, -1);
+  lua_setiuservalue(L, idx, c + 1);
+}
+
+static int s_len(lua_State *L) {
+  sampled *s = lua_touserdata(L, 1);
+  lua_pushinteger(L, (lua_Integer)s->n);
+  return 1;
+}
+
+static int s_index(lua_State *L) {
+  sampled *s = lua_touserdata(L, 1);
+  const char *key;
+  int c;
+  if (lua_type(L, 2) != LUA_TSTRING) return 0;       /* s[1] and the like: nil */
+  key = lua_tostring(L, 2);
+  lua_pushvalue(L, 2);
+  if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL) return 1;   /* a method */
+  lua_pop(L, 1);
+  if ((c = colindex(s->kind == K_PSD ? psdcols : frfcols, key)) >= 0) {
+    pushcolumn(L, 1, s, c);
+    return 1;
+  }
+  if (strcmp(key, "speed") == 0) lua_pushnumber(L, s->kmh);
+  else if (strcmp(key, "point") == 0) rvl_pushpoint(L, &s->at);
+  else if (strcmp(key, "x") == 0) lua_pushnumber(L, s->r.x);
+  else if (strcmp(key, "case") == 0) lua_pushstring(L, rv_case_name(s->r.m.p.rodcase));
+  else if (strcmp(key, "label") == 0) lua_getiuservalue(L, 1, NUV);
+  else if (strcmp(key, "df") == 0) lua_pushnumber(L, s->df);
+  else if (strcmp(key, "n") == 0) lua_pushinteger(L, (lua_Integer)s->n);
+  else if (strcmp(key, "band") == 0) {
+    lua_createtable(L, 2, 0);
+    lua_pushnumber(L, s->fmin); lua_rawseti(L, -2, 1);
+    lua_pushnumber(L, s->fmax); lua_rawseti(L, -2, 2);
+  } else if (strcmp(key, "track") == 0) {
+    lua_createtable(L, 0, 3);
+    lua_pushnumber(L, s->r.track.A);  lua_setfield(L, -2, "A");
+    lua_pushnumber(L, s->r.track.Oc); lua_setfield(L, -2, "Oc");
+    lua_pushnumber(L, s->r.track.Or); lua_setfield(L, -2, "Or");
+  } else if (strcmp(key, "vehicle") == 0) rvl_pushvehicle(L, &s->r.m.p);
+  else lua_pushnil(L);
+  return 1;
+}
+
+static int s_newindex(lua_State *L) {
+  sampled *s = lua_touserdata(L, 1);
+  return luaL_error(L, "%s: results are read-only (copy what you need into a table)",
+                    s->kind == K_PSD ? "spectrum" : "frf");
+}
+
+static const char *pointtext(char *buf, size_t size, const sampled *s) {
+  if (s->at.name) snprintf(buf, size, "%s (x = %g m)", s->at.name, s->r.x);
+  else snprintf(buf, size, "x = %g m", s->r.x);
+  return buf;
+}
+
+static int s_tostring(lua_State *L) {
+  sampled *s = lua_touserdata(L, 1);
+  char pt[64], buf[320];
+  int len;
+  lua_getiuservalue(L, 1, NUV);
+  len = snprintf(buf, sizeof buf, "%s: %s, %g km/h, %s, %zu samples %g-%g Hz (df %g)",
+                 s->kind == K_PSD ? "spectrum" : "frf", lua_tostring(L, -1), s->kmh,
+                 pointtext(pt, sizeof pt, s), s->n, s->fmin, s->fmax, s->df);
+  if (s->kind == K_PSD && len > 0 && (size_t)len < sizeof buf) {
+    size_t imax = 0;
+    for (size_t i = 1; i < s->n; i++)
+      if (s->data[s->n + i] > s->data[s->n + imax]) imax = i;
+    snprintf(buf + len, sizeof buf - (size_t)len, ", highest %.5g at %g Hz",
+             s->data[s->n + imax], s->data[imax]);
+  }
+  lua_pushstring(L, buf);
+  return 1;
+}
+
+static int s_complete(lua_State *L) {
+  sampled *s = lua_touserdata(L, 1);
+  static const char *const fields[] = {"speed", "point", "x", "case", "label", "df", "n", "band",
+                                       "track", "vehicle", NULL};
+  const char *const *cols = s->kind == K_PSD ? psdcols : frfcols;
+  lua_Integer k = 0;
+  lua_newtable(L);
+  for (int i = 0; cols[i]; i++) { lua_pushstring(L, cols[i]); lua_rawseti(L, -2, ++k); }
+  for (int i = 0; fields[i]; i++) { lua_pushstring(L, fields[i]); lua_rawseti(L, -2, ++k); }
+  luaL_getmetafield(L, 1, "__index");
+  lua_getupvalue(L, -1, 1);
+  lua_pushnil(L);
+  while (lua_next(L, -2) != 0) {
+    lua_pop(L, 1);
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, -5, ++k);
+  }
+  lua_pop(L, 2);
+  return 1;
+}
+
+static double checkf(lua_State *L, int idx, const char *fn) {
+  double f = 0;
+  if (lua_type(L, idx) != LUA_TNUMBER || !(isfinite(f = lua_tonumber(L, idx)) && f >= 0)) {
+    const char *got = rvl_describe(L, idx);
+    luaL_error(L, "%s: expected a frequency in Hz, a finite number >= 0, got %s", fn, got);
+  }
+  return f;
+}
+
+/* s:at(f): Gc at f Hz, solved afresh (not interpolated) */
+static int s_at(lua_State *L) {
+  sampled *s = checksampled(L, 1, K_PSD, "at");
+  lua_pushnumber(L, rv_response_psd(&s->r, TWO_PI * checkf(L, 2, "at")));
+  return 1;
+}
+
+/* h:at(f): magnitude, phase, re, im at f Hz */
+static int h_at(lua_State *L) {
+  sampled *s = checksampled(L, 1, K_FRF, "at");
+  double complex H;
+  rv_error e = {RV_OK, ""};
+  if (rv_frf_point(&s->r.m, TWO_PI * checkf(L, 2, "at"), s->r.V, s->r.x, &H, &e) != RV_OK)
+    return rvl_coreerror(L, "at", &e);
+  lua_pushnumber(L, cabs(H));
+  lua_pushnumber(L, carg(H));
+  lua_pushnumber(L, creal(H));
+  lua_pushnumber(L, cimag(H));
+  return 4;
+}
+
+/* s:peaks(): the local maxima, refined, with the nearest mode */
+static int s_peaks(lua_State *L) {
+  sampled *s = checksampled(L, 1, K_PSD, "peaks");
+  rv_modes *ms = lua_newuserdatauv(L, sizeof *ms, 0);     /* 4 kB: not on the C stack */
+  double *om = lua_newuserdatauv(L, s->n * sizeof(double) + 1, 0);
+  rv_peak *pk;
+  size_t np = 0;
+  rv_error e = {RV_OK, ""};
+  const rv_modes *msp = ms;
+  if (rv_modes_compute(&s->r.m, ms, &e) != RV_OK) msp = NULL;   /* peaks without names */
+  for (size_t i = 0; i < s->n; i++) om[i] = TWO_PI * s->data[i];
+  if (rv_response_peaks(&s->r, msp, om, s->data + s->n, s->n, NULL, 0, &np, &e) != RV_OK)
+    return rvl_coreerror(L, "peaks", &e);
+  pk = lua_newuserdatauv(L, (np ? np : 1) * sizeof *pk, 0);
+  if (rv_response_peaks(&s->r, msp, om, s->data + s->n, s->n, pk, np, &np, &e) != RV_OK)
+    return rvl_coreerror(L, "peaks", &e);
+  lua_createtable(L, (int)np, 0);
+  for (size_t i = 0; i < np; i++) {
+    lua_createtable(L, 0, 5);
+    lua_pushnumber(L, pk[i].omega / TWO_PI); lua_setfield(L, -2, "f");
+    lua_pushnumber(L, pk[i].psd);            lua_setfield(L, -2, "psd");
+    if (msp && pk[i].mode >= 0 && pk[i].mode < msp->n) {
+      lua_pushstring(L, msp->mode[pk[i].mode].name); lua_setfield(L, -2, "mode");
+      lua_pushnumber(L, msp->mode[pk[i].mode].f);    lua_setfield(L, -2, "mode_f");
+    }
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+  }
+  rvl_settype(L, -1, "peaks");
+  return 1;
+}
+
+/* s:rms(), s:nmv(): exact over the spectrum's band (not from the samples) */
+static int integral(lua_State *L, const char *fn, int nmv) {
+  sampled *s = checksampled(L, 1, K_PSD, fn);
+  rv_prep **box = rvl_newprepbox(L);
+  double out;
+  rv_error e = {RV_OK, ""};
+  if (rv_prep_new(box, &s->r.m, s->fmin, s->fmax, 0, &e) != RV_OK ||
+      rv_prep_eval(*box, s->kmh, &s->r.track, 1, &s->r.x, nmv ? NULL : &out, nmv ? &out : NULL,
+                   &e) != RV_OK)
+    return rvl_coreerror(L, fn, &e);             /* the box frees the grid */
+  rvl_freeprepbox(box);
+  lua_pushnumber(L, out);
+  return 1;
+}
+
+static int s_rms(lua_State *L) { return integral(L, "rms", 0); }
+static int s_nmv(lua_State *L) { return integral(L, "nmv", 1); }
+
+static void addnum(luaL_Buffer *b, double v) {
+  char num[40];
+  snprintf(num, sizeof num, "%.15g", v);
+  luaL_addstring(b, num);
+}
+
+static int csv(lua_State *L, int kind) {
+  sampled *s = checksampled(L, 1, kind, "csv");
+  const char *path;
+  const char *const *cols = kind == K_PSD ? psdcols : frfcols;
+  luaL_Buffer b;
+  size_t len;
+  const char *data;
+  if (lua_type(L, 2) != LUA_TSTRING) {
+    const char *got = rvl_describe(L, 2);
+    return luaL_error(L, "csv: expected a file name, e.g. s:csv(\"out.csv\"), got %s", got);
+  }
+  path = lua_tostring(L, 2);
+  luaL_buffinit(L, &b);
+  luaL_addstring(&b, kind == K_PSD ? "f_Hz,psd\n" : "f_Hz,re,im,mag,phase_rad\n");
+  for (size_t i = 0; i < s->n; i++) {
+    for (int c = 0; cols[c]; c++) {
+      if (c) luaL_addchar(&b, ',');
+      addnum(&b, colvalue(s, c, i));
+    }
+    luaL_addchar(&b, '\n');
+  }
+  luaL_pushresult(&b);
+  data = lua_tolstring(L, -1, &len);
+  rvl_writefile(L, "csv", path, data, len);
+  lua_settop(L, 1);
+  return 1;
+}
+
+static int s_csv(lua_State *L) { return csv(L, K_PSD); }
+static int h_csv(lua_State *L) { return csv(L, K_FRF); }
+
+static void newtype(lua_State *L, const char *name, const luaL_Reg *methods) {
+  static const luaL_Reg meta[] = {
+    {"__len", s_len}, {"__newindex", s_newindex}, {"__tostring", s_tostring},
+    {"__complete", s_complete}, {NULL, NULL}
+  };
+  luaL_newmetatable(L, name);
+  luaL_setfuncs(L, meta, 0);
+  lua_newtable(L);
+  luaL_setfuncs(L, methods, 0);
+  lua_pushcclosure(L, s_index, 1);
+  lua_setfield(L, -2, "__index");
+  lua_pushstring(L, name);
+  lua_setfield(L, -2, "__metatable");
+  lua_pop(L, 1);
+}
+
+void rvl_spectrum_register(lua_State *L) {
+  static const luaL_Reg smethods[] = {
+    {"at", s_at}, {"peaks", s_peaks}, {"csv", s_csv}, {"rms", s_rms}, {"nmv", s_nmv},
+    {NULL, NULL}
+  };
+  static const luaL_Reg hmethods[] = {{"at", h_at}, {"csv", h_csv}, {NULL, NULL}};
+  static const luaL_Reg vmethods[] = {{"psd", v_psd}, {"frf", v_frf}, {NULL, NULL}};
+  newtype(L, RVL_SPECTRUM, smethods);
+  newtype(L, RVL_FRF, hmethods);
+  rvl_vehicle_addmethods(L, vmethods);
+}

@@ -1,0 +1,18 @@
+/*
+** rvl_spectrum.h -- sampled responses as objects: the acceleration PSD at
+** a point (v:psd{}, type railvib.spectrum) and the acceleration FRF
+** (v:frf{}, type railvib.frf).
+*/
+#ifndef RVL_SPECTRUM_H
+#define RVL_SPECTRUM_H
+
+#include <lua.h>
+#include "railvib.h"
+
+/* Register both types and add psd and frf to the vehicle methods. */
+void rvl_spectrum_register(lua_State *L);
+
+/* Push a short legend text for the parameters ("damped, ktr=10 MN/m"). */
+void rvl_pushlabel(lua_State *L, const rv_params *p);
+
+#endif

@@ -1,0 +1,494 @@
+/*
+** rvl_sweep.c -- sweeps over speed and parameters.
+**
+** Result shape (CONTRACT.md): t.speed, t.params, t.combos[k], t.at, t.what,
+** t.rms[at][k][j], t.nmv[at][k][j] (k combination, last name fastest; j speed).
+** All C buffers are GC-owned userdata and the prepared grid sits in a box
+** with a finalizer, so an error or an interrupt anywhere frees everything.
+*/
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl.h"
+#include "rvl_util.h"
+#include "rvl_opts.h"
+#include "rvl_vehicle.h"
+#include "rvl_sweep.h"
+
+#define MAXAXES 32
+#define MAXAXIS 100000          /* values on one axis */
+#define MAXRESULTS 4000000      /* numbers in one result (about 100 MB at most) */
+
+typedef struct axis {
+  const char *name;             /* a key of the options table (anchored there) */
+  int iscase;
+  size_t n;
+  double *val;                  /* values, or rv_case codes for the case */
+} axis;
+
+static const char *const fixed[] = {"speed", "at", "what", "track", "band", "df", "order",
+                                    NULL};
+
+static int sweepable(const char *name) {
+  return strcmp(name, "case") == 0 || rv_param_find(name) != NULL;
+}
+
+static const char *axisexp(int iscase, int isspeed) {
+  if (iscase)
+    return "a case (\"none\", \"damped\", \"undamped\") or {values = {...}} of cases";
+  if (isspeed)
+    return "a speed in km/h, {from, to, step} or {values = {...}}";
+  return "a number, {from, to, step} or {values = {...}}";
+}
+
+static double *newvals(lua_State *L, size_t n) {
+  return lua_newuserdatauv(L, n * sizeof(double), 0);
+}
+
+/* Parse one axis value at vidx; pushes the values' userdata. */
+static size_t parseaxis(lua_State *L, int vidx, const char *name, int iscase, int isspeed,
+                        double **out) {
+  char opt[64];
+  const char *exp = axisexp(iscase, isspeed);
+  vidx = lua_absindex(L, vidx);
+  snprintf(opt, sizeof opt, "%s", name);
+  if (iscase) {
+    rv_case c;
+    if (lua_type(L, vidx) == LUA_TSTRING) {
+      if (rv_case_parse(lua_tostring(L, vidx), &c, NULL) != RV_OK)
+        rvl_opterror(L, "sweep", opt, exp, vidx);
+      *out = newvals(L, 1);
+      (*out)[0] = c;
+      return 1;
+    }
+  } else if (lua_type(L, vidx) == LUA_TNUMBER) {
+    *out = newvals(L, 1);
+    (*out)[0] = lua_tonumber(L, vidx);
+    return 1;
+  }
+  if (!lua_istable(L, vidx)) rvl_opterror(L, "sweep", opt, exp, vidx);
+  {
+    int list = vidx;
+    size_t n;
+    if (lua_getfield(L, vidx, "values") != LUA_TNIL) {
+      if (!lua_istable(L, -1)) rvl_opterror(L, "sweep", opt, exp, -1);
+      list = lua_absindex(L, -1);
+    } else if (!iscase) {
+      /* {from, to, step} */
+      double r[3], k;
+      if (lua_rawlen(L, vidx) != 3) rvl_opterror(L, "sweep", opt, exp, vidx);
+      for (int i = 0; i < 3; i++) {
+        lua_rawgeti(L, vidx, i + 1);
+        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(r[i] = lua_tonumber(L, -1)))
+          rvl_opterror(L, "sweep", opt, "{from, to, step} of finite numbers", vidx);
+        lua_pop(L, 1);
+      }
+      if (!(r[2] > 0 && r[0] <= r[1]))
+        luaL_error(L, "sweep: option '%s': expected {from, to, step} with from <= to and step > 0, "
+                   "got {%s, %s, %s}", name, rvl_pushnum(L, r[0]), rvl_pushnum(L, r[1]),
+                   rvl_pushnum(L, r[2]));
+      k = (r[1] - r[0]) / r[2];
+      if (!(k < MAXAXIS))
+        luaL_error(L, "sweep: option '%s': {%s, %s, %s} has more than %d values", name,
+                   rvl_pushnum(L, r[0]), rvl_pushnum(L, r[1]), rvl_pushnum(L, r[2]), MAXAXIS);
+      n = rvl_nsamples(r[0], r[1], r[2]);
+      lua_pop(L, 1);
+      *out = newvals(L, n);
+      for (size_t i = 0; i < n; i++) (*out)[i] = r[0] + (double)i * r[2];
+      if (fabs((*out)[n - 1] - r[1]) < 1e-9 * r[2]) (*out)[n - 1] = r[1];
+      return n;
+    }
+    n = lua_rawlen(L, list);
+    if (n == 0 || n > MAXAXIS) rvl_opterror(L, "sweep", opt, exp, vidx);
+    *out = newvals(L, n);
+    for (size_t i = 0; i < n; i++) {
+      lua_rawgeti(L, list, (lua_Integer)i + 1);
+      if (iscase) {
+        rv_case c;
+        if (lua_type(L, -1) != LUA_TSTRING || rv_case_parse(lua_tostring(L, -1), &c, NULL) != RV_OK) {
+          const char *got = rvl_describe(L, -1);
+          luaL_error(L, "sweep: option 'case': expected \"none\", \"damped\" or \"undamped\" in "
+                     "the list, got %s", got);
+        }
+        (*out)[i] = c;
+      } else {
+        if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
+          const char *got = rvl_describe(L, -1);
+          luaL_error(L, "sweep: option '%s': expected finite numbers in the list, got %s", name, got);
+        }
+        (*out)[i] = lua_tonumber(L, -1);
+      }
+      lua_pop(L, 1);
+    }
+    /* drop the 'values' table under the buffer if it was pushed */
+    if (list != vidx) lua_remove(L, -2);
+    else lua_remove(L, -2);               /* the nil from getfield */
+    return n;
+  }
+}
+
+/* ---- progress ---- */
+
+typedef struct progress {
+  double t0, last;
+  size_t k, nc;
+  int tty, shown;
+} progress;
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void drawbar(progress *pr, double frac) {
+  char bar[41];
+  int w = 40, k = (int)(frac * w + 0.5);
+  if (k > w) k = w;
+  if (k < 0) k = 0;
+  memset(bar, '#', (size_t)k);
+  memset(bar + k, '.', (size_t)(w - k));
+  bar[w] = '\0';
+  fprintf(stderr, "\rsweep [%s] %3d%%", bar, (int)(frac * 100 + 0.5));
+  fflush(stderr);
+  pr->shown = 1;
+}
+
+static void clearbar(progress *pr) {
+  if (pr->shown) {
+    fprintf(stderr, "\r%60s\r", "");
+    fflush(stderr);
+  }
+  pr->shown = 0;
+}
+
+/* Called by the core per speed: the only place a long sweep can stop. */
+static int onprogress(void *ud, double done) {
+  progress *pr = ud;
+  double t;
+  if (rvl_interrupted) return 1;
+  if (!pr->tty) return 0;
+  t = now();
+  if (t - pr->t0 > 0.5 && t - pr->last > 0.1) {
+    pr->last = t;
+    drawbar(pr, ((double)pr->k + done) / (double)pr->nc);
+  }
+  return 0;
+}
+
+/* ---- the sweep ---- */
+
+static int sameparams(const rv_params *a, const rv_params *b) {
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  if (a->rodcase != b->rodcase) return 0;
+  for (size_t i = 0; i < n; i++) {
+    double x, y;
+    if (t[i].kind != RV_PK_STORED) continue;
+    if (rv_param_get(a, t[i].name, &x, NULL) != RV_OK ||
+        rv_param_get(b, t[i].name, &y, NULL) != RV_OK || x != y)
+      return 0;
+  }
+  return 1;
+}
+
+/* The parameters of combination k (last axis fastest). */
+static rv_status comboparams(const rv_params *base, const axis *ax, size_t na, size_t k,
+                             rv_params *p, rv_error *e) {
+  const char *names[MAXAXES];
+  double vals[MAXAXES];
+  size_t n = 0;
+  *p = *base;
+  for (size_t a = na; a-- > 0;) {
+    size_t i = k % ax[a].n;
+    k /= ax[a].n;
+    if (ax[a].iscase) p->rodcase = (rv_case)(int)ax[a].val[i];
+    else { names[n] = ax[a].name; vals[n++] = ax[a].val[i]; }
+  }
+  return rvl_params_apply(p, n, names, vals, e);
+}
+
+static void pushcombo(lua_State *L, const axis *ax, size_t na, size_t k) {
+  lua_createtable(L, 0, (int)na);
+  for (size_t a = na; a-- > 0;) {
+    size_t i = k % ax[a].n;
+    k /= ax[a].n;
+    if (ax[a].iscase) lua_pushstring(L, rv_case_name((rv_case)(int)ax[a].val[i]));
+    else lua_pushnumber(L, ax[a].val[i]);
+    lua_setfield(L, -2, ax[a].name);
+  }
+}
+
+static void comboerror(lua_State *L, const axis *ax, size_t na, size_t k, const rv_error *e) {
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  luaL_addstring(&b, "sweep: the combination");
+  for (size_t a = na; a-- > 0;) {
+    size_t i = k % ax[a].n;
+    char num[40];
+    k /= ax[a].n;
+    if (ax[a].iscase) snprintf(num, sizeof num, "\"%s\"", rv_case_name((rv_case)(int)ax[a].val[i]));
+    else rvl_fmtnum(num, sizeof num, ax[a].val[i]);
+    lua_pushfstring(L, " %s = %s", ax[a].name, num);
+    luaL_addvalue(&b);
+  }
+  lua_pushfstring(L, " is not valid: %s", e->msg);
+  luaL_addvalue(&b);
+  luaL_pushresult(&b);
+  lua_error(L);
+}
+
+/* Order the axes: as 'order' lists them, else case first, then the table's order. */
+static size_t orderaxes(lua_State *L, int opts, axis *ax) {
+  size_t na = 0, nt;
+  const rv_param_info *t = rv_param_table(&nt);
+  lua_getfield(L, opts, "order");
+  if (!lua_isnil(L, -1)) {
+    size_t n;
+    if (!lua_istable(L, -1))
+      rvl_opterror(L, "sweep", "order", "a list of the swept names (outermost first)", -1);
+    n = lua_rawlen(L, -1);
+    if (n > MAXAXES) luaL_error(L, "sweep: option 'order': too many names");
+    for (size_t i = 0; i < n; i++) {
+      const char *name;
+      lua_rawgeti(L, -1, (lua_Integer)i + 1);
+      if (lua_type(L, -1) != LUA_TSTRING || !sweepable(lua_tostring(L, -1))) {
+        const char *got = rvl_describe(L, -1);
+        luaL_error(L, "sweep: option 'order': expected names of swept parameters or \"case\", "
+                   "got %s", got);
+      }
+      name = lua_tostring(L, -1);
+      lua_pop(L, 1);
+      if (lua_getfield(L, opts, name) == LUA_TNIL)
+        luaL_error(L, "sweep: option 'order': '%s' is not swept (give %s = ...)", name, name);
+      lua_pop(L, 1);
+      for (size_t j = 0; j < na; j++)
+        if (strcmp(ax[j].name, name) == 0)
+          luaL_error(L, "sweep: option 'order': '%s' is listed twice", name);
+      ax[na].name = strcmp(name, "case") == 0 ? "case" : rv_param_find(name)->name;
+      ax[na].iscase = strcmp(name, "case") == 0;
+      na++;
+    }
+    /* every swept name must be listed */
+    lua_pushnil(L);
+    while (lua_next(L, opts) != 0) {
+      const char *key = lua_tostring(L, -2);
+      int found = 0;
+      lua_pop(L, 1);
+      if (!sweepable(key)) continue;
+      for (size_t j = 0; j < na; j++) found |= strcmp(ax[j].name, key) == 0;
+      if (!found) luaL_error(L, "sweep: option 'order': '%s' is swept but not listed", key);
+    }
+  } else {
+    lua_getfield(L, opts, "case");
+    if (!lua_isnil(L, -1)) { ax[na].name = "case"; ax[na++].iscase = 1; }
+    lua_pop(L, 1);
+    for (size_t i = 0; i < nt && na < MAXAXES; i++) {
+      if (lua_getfield(L, opts, t[i].name) != LUA_TNIL) {
+        ax[na].name = t[i].name;                /* static, from the core's table */
+        ax[na++].iscase = 0;
+      }
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+  return na;
+}
+
+static int v_sweep(lua_State *L) {
+  static const char example[] = "v:sweep{speed = {10, 200, 1}, ktr = {10e6, 20e6, 1e6}}";
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, "sweep");
+  axis ax[MAXAXES];
+  size_t na, ns, npts, nc = 1, nwhat = 0;
+  double *speeds, fmin, fmax;
+  const rv_model *m0;
+  rvl_point pts[RVL_MAXPOINTS];
+  int want[2] = {0, 0};           /* rms, nmv */
+  rv_track t;
+  double *res[2] = {NULL, NULL};
+  rv_prep **box;
+  progress pr;
+  rv_error e = {RV_OK, ""};
+
+  if (!rvl_checkopts(L, 2, "sweep", example, fixed, sweepable))
+    return luaL_error(L, "sweep: expected a table of options, e.g. %s", example);
+  lua_settop(L, 2);
+  luaL_checkstack(L, MAXAXES + 16, "sweep");
+  m0 = rvl_vehicle_model(L, v, "sweep");
+
+  /* speed: the inner axis */
+  lua_getfield(L, 2, "speed");
+  if (lua_isnil(L, -1))
+    return luaL_error(L, "sweep: option 'speed' is required: %s (e.g. speed = {10, 200, 1})",
+                      axisexp(0, 1));
+  ns = parseaxis(L, -1, "speed", 0, 1, &speeds);
+  lua_remove(L, -2);
+  for (size_t j = 0; j < ns; j++)
+    if (rv_speed_check(speeds[j], &e) != RV_OK)
+      return luaL_error(L, "sweep: option 'speed': expected speeds in [%s, %s] km/h, got %s",
+                        rvl_pushnum(L, RV_SPEED_MIN), rvl_pushnum(L, RV_SPEED_MAX),
+                        rvl_pushnum(L, speeds[j]));
+
+  /* the outer axes */
+  na = orderaxes(L, 2, ax);
+  for (size_t a = 0; a < na; a++) {
+    if (!ax[a].iscase) rvl_checksettable(L, "sweep", ax[a].name);
+    lua_getfield(L, 2, ax[a].name);
+    ax[a].n = parseaxis(L, -1, ax[a].name, ax[a].iscase, 0, &ax[a].val);
+    lua_remove(L, -2);                       /* keep the values' buffer */
+    if (nc > MAXRESULTS / ax[a].n) return luaL_error(L, "sweep: too many combinations");
+    nc *= ax[a].n;
+  }
+  for (size_t a = 0; a < na; a++) {
+    int fc = strcmp(ax[a].name, "fc") == 0 || strcmp(ax[a].name, "EI") == 0;
+    int cm = strcmp(ax[a].name, "cmc") == 0 || strcmp(ax[a].name, "zeta_c") == 0;
+    for (size_t b = a + 1; b < na; b++)
+      if ((fc && (strcmp(ax[b].name, "fc") == 0 || strcmp(ax[b].name, "EI") == 0)) ||
+          (cm && (strcmp(ax[b].name, "cmc") == 0 || strcmp(ax[b].name, "zeta_c") == 0)))
+        return luaL_error(L, "sweep: sweep '%s' or '%s', not both (one sets the other)",
+                          ax[a].name, ax[b].name);
+  }
+
+  /* points, what, track, band */
+  lua_getfield(L, 2, "at");
+  npts = rvl_opt_points(L, -1, "sweep", m0, pts);
+  lua_pop(L, 1);
+  lua_getfield(L, 2, "what");
+  if (lua_isnil(L, -1)) { want[0] = want[1] = 1; }
+  else if (lua_type(L, -1) == LUA_TSTRING || lua_istable(L, -1)) {
+    size_t n = lua_istable(L, -1) ? lua_rawlen(L, -1) : 1;
+    if (n == 0) rvl_opterror(L, "sweep", "what", "\"rms\", \"nmv\" or a list of them", -1);
+    for (size_t i = 0; i < n; i++) {
+      const char *w;
+      if (lua_istable(L, -1)) lua_rawgeti(L, -1, (lua_Integer)i + 1);
+      else lua_pushvalue(L, -1);
+      w = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+      if (strcmp(w, "rms") == 0) want[0] = 1;
+      else if (strcmp(w, "nmv") == 0) want[1] = 1;
+      else rvl_opterror(L, "sweep", "what", "\"rms\", \"nmv\" or a list of them", -1);
+      lua_pop(L, 1);
+    }
+  } else rvl_opterror(L, "sweep", "what", "\"rms\", \"nmv\" or a list of them", -1);
+  lua_pop(L, 1);
+  nwhat = (size_t)(want[0] + want[1]);
+  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, "sweep", &t); lua_pop(L, 1);
+  lua_getfield(L, 2, "band");  rvl_opt_band(L, -1, "sweep", &fmin, &fmax); lua_pop(L, 1);
+  lua_getfield(L, 2, "df");    (void)rvl_opt_df(L, -1, "sweep", fmin, fmax); lua_pop(L, 1);
+
+  if ((double)nc * (double)ns * (double)npts * (double)nwhat > MAXRESULTS)
+    return luaL_error(L, "sweep: %I combinations x %I speeds x %I points x %I results is more "
+                      "than %d numbers; sweep in parts", (LUAI_UACINT)nc, (LUAI_UACINT)ns,
+                      (LUAI_UACINT)npts, (LUAI_UACINT)nwhat, MAXRESULTS);
+
+  /* every combination valid, and every point on it, before any work */
+  for (size_t k = 0; k < nc; k++) {
+    rv_params p;
+    if (comboparams(&v->p, ax, na, k, &p, &e) != RV_OK) comboerror(L, ax, na, k, &e);
+    if (p.lc != m0->p.lc || p.ac != m0->p.ac)
+      for (size_t i = 0; i < npts; i++) {
+        rv_model m;
+        double x;
+        if (rv_model_build(&m, &p, &e) != RV_OK || rvl_point_resolve(&pts[i], &m, &x, &e) != RV_OK)
+          comboerror(L, ax, na, k, &e);
+      }
+  }
+
+  for (int w = 0; w < 2; w++)
+    if (want[w]) res[w] = newvals(L, nc * ns * npts);
+  box = rvl_newprepbox(L);
+  pr.t0 = now();
+  pr.last = 0;
+  pr.nc = nc;
+  pr.tty = isatty(2);
+  pr.shown = 0;
+  for (size_t k = 0; k < nc; k++) {
+    rv_params p;
+    rv_model *m = lua_newuserdatauv(L, sizeof *m, 0);    /* 1 kB, freed by the GC */
+    rv_prep *pp;
+    double x[RVL_MAXPOINTS];
+    size_t off = k * ns * npts;
+    pr.k = k;
+    if (rvl_interrupted) { clearbar(&pr); rvl_checkinterrupt(L); }
+    comboparams(&v->p, ax, na, k, &p, &e);
+    if (sameparams(&p, &v->p)) {
+      pp = rvl_vehicle_prep(L, v, fmin, fmax, "sweep");
+      *m = v->m;
+    } else {
+      if (rv_model_build(m, &p, &e) != RV_OK) { clearbar(&pr); comboerror(L, ax, na, k, &e); }
+      rvl_freeprepbox(box);
+      if (rv_prep_new(box, m, fmin, fmax, 0, &e) != RV_OK) { clearbar(&pr); rvl_coreerror(L, "sweep", &e); }
+      pp = *box;
+    }
+    for (size_t i = 0; i < npts; i++) rvl_point_resolve(&pts[i], m, &x[i], NULL);
+    if (rv_prep_sweep(pp, speeds, ns, &t, npts, x, res[0] ? res[0] + off : NULL,
+                      res[1] ? res[1] + off : NULL, onprogress, &pr, &e) != RV_OK) {
+      clearbar(&pr);
+      rvl_coreerror(L, "sweep", &e);
+    }
+    lua_pop(L, 1);
+  }
+  clearbar(&pr);
+  rvl_freeprepbox(box);
+
+  /* the result */
+  lua_createtable(L, 0, 9);
+  lua_createtable(L, (int)ns, 0);
+  for (size_t j = 0; j < ns; j++) { lua_pushnumber(L, speeds[j]); lua_rawseti(L, -2, (lua_Integer)j + 1); }
+  lua_setfield(L, -2, "speed");
+  lua_createtable(L, (int)na, 0);
+  for (size_t a = 0; a < na; a++) { lua_pushstring(L, ax[a].name); lua_rawseti(L, -2, (lua_Integer)a + 1); }
+  lua_setfield(L, -2, "params");
+  lua_createtable(L, (int)nc, 0);
+  for (size_t k = 0; k < nc; k++) { pushcombo(L, ax, na, k); lua_rawseti(L, -2, (lua_Integer)k + 1); }
+  lua_setfield(L, -2, "combos");
+  lua_createtable(L, (int)npts, 0);
+  for (size_t i = 0; i < npts; i++) { rvl_pushpoint(L, &pts[i]); lua_rawseti(L, -2, (lua_Integer)i + 1); }
+  lua_setfield(L, -2, "at");
+  lua_createtable(L, (int)nwhat, 0);
+  {
+    lua_Integer q = 0;
+    if (want[0]) { lua_pushliteral(L, "rms"); lua_rawseti(L, -2, ++q); }
+    if (want[1]) { lua_pushliteral(L, "nmv"); lua_rawseti(L, -2, ++q); }
+  }
+  lua_setfield(L, -2, "what");
+  for (int w = 0; w < 2; w++) {
+    if (!want[w]) continue;
+    lua_createtable(L, 0, (int)npts);
+    for (size_t i = 0; i < npts; i++) {
+      rvl_pushpoint(L, &pts[i]);
+      lua_createtable(L, (int)nc, 0);
+      for (size_t k = 0; k < nc; k++) {
+        lua_createtable(L, (int)ns, 0);
+        for (size_t j = 0; j < ns; j++) {
+          lua_pushnumber(L, res[w][(k * ns + j) * npts + i]);
+          lua_rawseti(L, -2, (lua_Integer)j + 1);
+        }
+        lua_rawseti(L, -2, (lua_Integer)k + 1);
+      }
+      lua_rawset(L, -3);
+    }
+    lua_setfield(L, -2, w == 0 ? "rms" : "nmv");
+  }
+  lua_createtable(L, 2, 0);
+  lua_pushnumber(L, fmin); lua_rawseti(L, -2, 1);
+  lua_pushnumber(L, fmax); lua_rawseti(L, -2, 2);
+  lua_setfield(L, -2, "band");
+  lua_createtable(L, 0, 3);
+  lua_pushnumber(L, t.A);  lua_setfield(L, -2, "A");
+  lua_pushnumber(L, t.Oc); lua_setfield(L, -2, "Oc");
+  lua_pushnumber(L, t.Or); lua_setfield(L, -2, "Or");
+  lua_setfield(L, -2, "track");
+  rvl_pushvehicle(L, &v->p);
+  lua_setfield(L, -2, "vehicle");
+  rvl_settype(L, -1, "sweep");
+  return 1;
+}
+
+void rvl_sweep_register(lua_State *L) {
+  static const luaL_Reg methods[] = {{"sweep", v_sweep}, {NULL, NULL}};
+  rvl_vehicle_addmethods(L, methods);
+}

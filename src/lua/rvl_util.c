@@ -1,0 +1,266 @@
+/*
+** rvl_util.c -- helpers shared by the binding's modules.
+*/
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <ctype.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl.h"
+#include "rvl_util.h"
+
+#define PREPBOX "railvib.prepbox"
+#define TYPES   "railvib.types"
+
+void rvl_fmtnum(char *buf, size_t size, double v) {
+  if (isnan(v)) snprintf(buf, size, "nan");
+  else if (isinf(v)) snprintf(buf, size, v > 0 ? "inf" : "-inf");
+  else snprintf(buf, size, "%.14g", v);
+}
+
+void rvl_fmtexact(char *buf, size_t size, double v) {
+  if (!isfinite(v)) { rvl_fmtnum(buf, size, v); return; }
+  if (v == floor(v) && fabs(v) < 1e15) { snprintf(buf, size, "%.0f", v); return; }
+  for (int prec = 6; prec <= 17; prec++) {
+    snprintf(buf, size, "%.*g", prec, v);
+    if (strtod(buf, NULL) == v) return;
+  }
+}
+
+const char *rvl_pushnum(lua_State *L, double v) {
+  char num[64];
+  if (v == floor(v) && fabs(v) < 1e15) snprintf(num, sizeof num, "%.0f", v);
+  else rvl_fmtnum(num, sizeof num, v);
+  return lua_pushstring(L, num);
+}
+
+const char *rvl_describe(lua_State *L, int idx) {
+  char num[64];
+  idx = lua_absindex(L, idx);
+  switch (lua_type(L, idx)) {
+    case LUA_TNONE: return lua_pushliteral(L, "nothing");
+    case LUA_TNIL: return lua_pushliteral(L, "nil");
+    case LUA_TBOOLEAN:
+      return lua_pushstring(L, lua_toboolean(L, idx) ? "true" : "false");
+    case LUA_TNUMBER:
+      if (lua_isinteger(L, idx))
+        return lua_pushfstring(L, "%I", (LUAI_UACINT)lua_tointeger(L, idx));
+      rvl_fmtnum(num, sizeof num, lua_tonumber(L, idx));
+      return lua_pushstring(L, num);
+    case LUA_TSTRING: {
+      size_t len, i, k = 0;
+      const char *s = lua_tolstring(L, idx, &len);
+      char out[48];
+      /* short and printable: a message must stay one readable line */
+      for (i = 0; i < len && k < 40; i++)
+        out[k++] = isprint((unsigned char)s[i]) ? s[i] : '?';
+      out[k] = '\0';
+      return lua_pushfstring(L, "\"%s\"%s", out, i < len ? "..." : "");
+    }
+    default: {
+      const char *tn = luaL_typename(L, idx);
+      if (luaL_getmetafield(L, idx, "__name") == LUA_TSTRING) {
+        const char *name = lua_pushfstring(L, "a %s", lua_tostring(L, -1));
+        lua_remove(L, -2);
+        return name;
+      }
+      return lua_pushfstring(L, "a %s", tn);
+    }
+  }
+}
+
+/* Edit distance, bounded (names are short). */
+static size_t distance(const char *a, const char *b) {
+  size_t la = strlen(a), lb = strlen(b), prev[33], cur[33];
+  if (la > 32 || lb > 32) return 99;
+  for (size_t j = 0; j <= lb; j++) prev[j] = j;
+  for (size_t i = 1; i <= la; i++) {
+    cur[0] = i;
+    for (size_t j = 1; j <= lb; j++) {
+      size_t sub = prev[j - 1] +
+                   (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
+      size_t del = prev[j] + 1, ins = cur[j - 1] + 1;
+      cur[j] = sub < del ? (sub < ins ? sub : ins) : (del < ins ? del : ins);
+    }
+    memcpy(prev, cur, (lb + 1) * sizeof prev[0]);
+  }
+  return prev[lb];
+}
+
+const char *rvl_nearmiss(const char *name, const char *const *cands, size_t n) {
+  const char *best = NULL;
+  size_t bestd = 99, len = strlen(name);
+  size_t limit = len <= 3 ? 1 : 2;
+  for (size_t i = 0; i < n; i++) {
+    size_t d = distance(name, cands[i]);
+    if (d < bestd) { bestd = d; best = cands[i]; }
+  }
+  return bestd <= limit ? best : NULL;
+}
+
+int rvl_checkopts(lua_State *L, int idx, const char *fn, const char *example,
+                  const char *const *allowed, int (*extra)(const char *)) {
+  idx = lua_absindex(L, idx);
+  if (lua_isnoneornil(L, idx)) return 0;
+  if (!lua_istable(L, idx)) {
+    rvl_describe(L, idx);
+    return luaL_error(L, "%s: expected a table of options, e.g. %s, got %s", fn,
+                      example, lua_tostring(L, -1));
+  }
+  lua_pushnil(L);
+  while (lua_next(L, idx) != 0) {
+    const char *key;
+    size_t n = 0;
+    int ok = 0;
+    if (lua_type(L, -2) != LUA_TSTRING) {
+      rvl_describe(L, -2);
+      return luaL_error(L, "%s: options are named, e.g. %s; got the key %s", fn,
+                        example, lua_tostring(L, -1));
+    }
+    key = lua_tostring(L, -2);
+    for (n = 0; allowed[n]; n++)
+      if (strcmp(key, allowed[n]) == 0) ok = 1;
+    if (!ok && extra && extra(key)) ok = 1;
+    if (!ok) {
+      luaL_Buffer b;
+      const char *near = rvl_nearmiss(key, allowed, n);
+      luaL_buffinit(L, &b);
+      lua_pushfstring(L, "%s: unknown option '%s'", fn, key);
+      luaL_addvalue(&b);
+      if (near) {
+        lua_pushfstring(L, " (did you mean '%s'?)", near);
+        luaL_addvalue(&b);
+      }
+      luaL_addstring(&b, "; allowed: ");
+      for (size_t i = 0; allowed[i]; i++) {
+        if (i) luaL_addstring(&b, ", ");
+        luaL_addstring(&b, allowed[i]);
+      }
+      luaL_pushresult(&b);
+      return lua_error(L);
+    }
+    lua_pop(L, 1);
+  }
+  return 1;
+}
+
+int rvl_opterror(lua_State *L, const char *fn, const char *opt,
+                 const char *expected, int vidx) {
+  const char *got = rvl_describe(L, vidx);
+  return luaL_error(L, "%s: option '%s': expected %s, got %s", fn, opt, expected, got);
+}
+
+int rvl_coreerror(lua_State *L, const char *fn, const rv_error *e) {
+  if (e->code == RV_ECANCEL) {
+    rvl_interrupted = 0;
+    return luaL_error(L, "interrupted!");
+  }
+  if (e->code == RV_ENOMEM) return luaL_error(L, "%s: not enough memory", fn);
+  return luaL_error(L, "%s: %s", fn, e->msg[0] ? e->msg : rv_strstatus(e->code));
+}
+
+void rvl_checkinterrupt(lua_State *L) {
+  if (rvl_interrupted) {
+    rvl_interrupted = 0;
+    luaL_error(L, "interrupted!");
+  }
+}
+
+void rvl_settype(lua_State *L, int idx, const char *kind) {
+  idx = lua_absindex(L, idx);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, TYPES) == LUA_TTABLE &&
+      lua_getfield(L, -1, kind) == LUA_TTABLE) {
+    lua_setmetatable(L, idx);
+    lua_pop(L, 1);
+    return;
+  }
+  lua_pop(L, lua_istable(L, -1) ? 2 : 1);
+}
+
+void rvl_writefile(lua_State *L, const char *fn, const char *path,
+                   const char *data, size_t len) {
+  size_t plen = strlen(path);
+  char *tmp;
+  int fd, err = 0;
+  FILE *f;
+  mode_t mask;
+  if (plen == 0) luaL_error(L, "%s: expected a file name, got \"\"", fn);
+  {
+    /* a device or a pipe (/dev/stdout, a fifo) is written in place: renaming
+    ** over it would replace the device node, and atomicity means nothing there */
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+      luaL_error(L, "%s: cannot write '%s': %s", fn, path, strerror(EISDIR));
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+      f = fopen(path, "w");
+      if (f == NULL) err = errno;
+      else {
+        if (len > 0 && fwrite(data, 1, len, f) != len) err = errno ? errno : EIO;
+        if (fflush(f) != 0 && !err) err = errno;
+        if (fclose(f) != 0 && !err) err = errno;
+      }
+      if (err) luaL_error(L, "%s: cannot write '%s': %s", fn, path, strerror(err));
+      return;
+    }
+  }
+  /* the template is rewritten by mkstemp: a GC-owned buffer, not a Lua string */
+  tmp = lua_newuserdatauv(L, plen + 16, 0);
+  memcpy(tmp, path, plen);
+  memcpy(tmp + plen, ".tmp.XXXXXX", 12);
+  fd = mkstemp(tmp);
+  if (fd < 0) {
+    err = errno;
+    luaL_error(L, "%s: cannot write '%s': %s", fn, path, strerror(err));
+  }
+  /* mkstemp makes the file 0600; a CSV is an ordinary file */
+  mask = umask(0);
+  umask(mask);
+  (void)fchmod(fd, 0666 & ~mask);
+  f = fdopen(fd, "w");
+  if (f == NULL) {
+    err = errno;
+    close(fd);
+  } else {
+    if (len > 0 && fwrite(data, 1, len, f) != len) err = errno ? errno : EIO;
+    if (fflush(f) != 0 && !err) err = errno;
+    if (fclose(f) != 0 && !err) err = errno;
+  }
+  if (!err && rename(tmp, path) != 0) err = errno;
+  if (err) {
+    remove(tmp);
+    luaL_error(L, "%s: cannot write '%s': %s", fn, path, strerror(err));
+  }
+  lua_pop(L, 1);
+}
+
+static int prepbox_gc(lua_State *L) {
+  rvl_freeprepbox(luaL_checkudata(L, 1, PREPBOX));
+  return 0;
+}
+
+rv_prep **rvl_newprepbox(lua_State *L) {
+  rv_prep **box = lua_newuserdatauv(L, sizeof *box, 0);
+  *box = NULL;
+  luaL_setmetatable(L, PREPBOX);
+  return box;
+}
+
+void rvl_freeprepbox(rv_prep **box) {
+  if (*box) rv_prep_free(*box);
+  *box = NULL;
+}
+
+void rvl_util_register(lua_State *L) {
+  if (luaL_newmetatable(L, PREPBOX)) {
+    lua_pushcfunction(L, prepbox_gc);
+    lua_setfield(L, -2, "__gc");
+    lua_pushliteral(L, "railvib: internal");
+    lua_setfield(L, -2, "__metatable");
+  }
+  lua_pop(L, 1);
+}

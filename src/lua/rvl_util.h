@@ -1,0 +1,66 @@
+/*
+** rvl_util.h -- helpers shared by the binding's modules: describing values
+** in error messages, checking option tables, raising core errors, result
+** tables typed by the Lua side, interrupts and atomic file writes.
+*/
+#ifndef RVL_UTIL_H
+#define RVL_UTIL_H
+
+#include <stddef.h>
+#include <lua.h>
+#include "railvib.h"
+
+#define RVL_VEHICLE  "railvib.vehicle"
+#define RVL_SPECTRUM "railvib.spectrum"
+#define RVL_FRF      "railvib.frf"
+
+/* Format a number the way Lua prints it (nan, inf, -inf included). */
+void rvl_fmtnum(char *buf, size_t size, double v);
+/* Format a number so that it reads back exactly, as short as possible. */
+void rvl_fmtexact(char *buf, size_t size, double v);
+
+/* Push v formatted as Lua prints numbers; returns the string. */
+const char *rvl_pushnum(lua_State *L, double v);
+
+/* Push a short description of the value at idx for "got ..." in messages:
+** -5, "centre", nil, true, a table, a function, a railvib.vehicle. */
+const char *rvl_describe(lua_State *L, int idx);
+
+/* The candidate nearest to name (a likely typo), or NULL. */
+const char *rvl_nearmiss(const char *name, const char *const *cands, size_t n);
+
+/* Check that the value at idx is a table of options (or absent, then 0 is
+** returned) whose keys are all strings in the NULL-terminated allowed list
+** or accepted by extra (may be NULL); raise a message naming them otherwise. */
+int rvl_checkopts(lua_State *L, int idx, const char *fn, const char *example,
+                  const char *const *allowed, int (*extra)(const char *));
+
+/* Raise "fn: option 'opt': expected <expected>, got <value at vidx>". */
+int rvl_opterror(lua_State *L, const char *fn, const char *opt,
+                 const char *expected, int vidx);
+
+/* Raise "fn: <core message>", or "interrupted!" for RV_ECANCEL. */
+int rvl_coreerror(lua_State *L, const char *fn, const rv_error *e);
+
+/* Raise "interrupted!" (clearing the flag) if the host saw a SIGINT. */
+void rvl_checkinterrupt(lua_State *L);
+
+/* Give the table at idx the Lua side's metatable for kind ("modes",
+** "params", "peaks", "sweep"), if init.lua registered one. */
+void rvl_settype(lua_State *L, int idx, const char *kind);
+
+/* Write len bytes to path atomically (a temporary file beside it, then
+** rename); on any failure remove the temporary and raise an error naming
+** fn, the path and the system's reason. */
+void rvl_writefile(lua_State *L, const char *fn, const char *path,
+                   const char *data, size_t len);
+
+/* A userdata owning an rv_prep, freed by the GC even if an error unwinds
+** the C code that made it.  Pushes the box; *slot is where to store. */
+rv_prep **rvl_newprepbox(lua_State *L);
+void rvl_freeprepbox(rv_prep **box);
+
+/* Register what the helpers need (the prep box's metatable). */
+void rvl_util_register(lua_State *L);
+
+#endif

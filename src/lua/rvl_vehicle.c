@@ -1,0 +1,496 @@
+/*
+** rvl_vehicle.c -- the vehicle object: parameters by name, validation,
+** copies, the parameter table, and the cache of what is built from them.
+*/
+#include <math.h>
+#include <string.h>
+#include <lua.h>
+#include <lauxlib.h>
+#include "rvl_util.h"
+#include "rvl_vehicle.h"
+
+#define METHODS "railvib.vehicle_methods"
+#define MAXSET 64
+
+/* Pairs that set the same stored field: giving both at once is ambiguous. */
+static const char *const conflicts[][2] = {{"EI", "fc"}, {"zeta_c", "cmc"}};
+
+/* ---- the cache ---- */
+
+static void invalidate(rvl_vehicle *v) {
+  v->have_model = v->have_modes = 0;
+  if (v->prep) rv_prep_free(v->prep);
+  v->prep = NULL;
+}
+
+const rv_model *rvl_vehicle_model(lua_State *L, rvl_vehicle *v, const char *fn) {
+  if (!v->have_model) {
+    rv_error e = {RV_OK, ""};
+    if (rv_model_build(&v->m, &v->p, &e) != RV_OK) rvl_coreerror(L, fn, &e);
+    v->have_model = 1;
+  }
+  return &v->m;
+}
+
+rv_prep *rvl_vehicle_prep(lua_State *L, rvl_vehicle *v, double fmin,
+                          double fmax, const char *fn) {
+  const rv_model *m = rvl_vehicle_model(L, v, fn);
+  if (v->prep && v->pfmin == fmin && v->pfmax == fmax) return v->prep;
+  if (v->prep) rv_prep_free(v->prep);
+  v->prep = NULL;
+  {
+    rv_error e = {RV_OK, ""};
+    rv_prep *pp = NULL;
+    if (rv_prep_new(&pp, m, fmin, fmax, 0, &e) != RV_OK) {
+      if (pp) rv_prep_free(pp);
+      rvl_coreerror(L, fn, &e);
+    }
+    v->prep = pp;
+    v->pfmin = fmin;
+    v->pfmax = fmax;
+  }
+  return v->prep;
+}
+
+const rv_modes *rvl_vehicle_modes(lua_State *L, rvl_vehicle *v, const char *fn) {
+  const rv_model *m = rvl_vehicle_model(L, v, fn);
+  if (!v->have_modes) {
+    rv_error e = {RV_OK, ""};
+    if (rv_modes_compute(m, &v->modes, &e) != RV_OK) rvl_coreerror(L, fn, &e);
+    v->have_modes = 1;
+  }
+  return &v->modes;
+}
+
+/* ---- checking and applying settings ---- */
+
+rvl_vehicle *rvl_checkvehicle(lua_State *L, int idx, const char *fn) {
+  rvl_vehicle *v = luaL_testudata(L, idx, RVL_VEHICLE);
+  if (v == NULL) {
+    const char *got = rvl_describe(L, idx);
+    luaL_error(L, "%s: expected a vehicle as self (call it as v:%s{...}, with a colon), got %s",
+               fn, fn, got);
+  }
+  return v;
+}
+
+rvl_vehicle *rvl_pushvehicle(lua_State *L, const rv_params *p) {
+  rvl_vehicle *v = lua_newuserdatauv(L, sizeof *v, 0);
+  memset(v, 0, sizeof *v);
+  v->p = *p;
+  luaL_setmetatable(L, RVL_VEHICLE);
+  return v;
+}
+
+static void pushnames(lua_State *L, luaL_Buffer *b, int settable_only) {
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  int first = 1;
+  for (size_t i = 0; i < n; i++) {
+    if (settable_only && t[i].kind == RV_PK_DERIVED) continue;
+    if (!first) luaL_addchar(b, ' ');
+    luaL_addstring(b, t[i].name);
+    first = 0;
+  }
+  (void)L;
+}
+
+void rvl_checksettable(lua_State *L, const char *fn, const char *name) {
+  const rv_param_info *info = rv_param_find(name);
+  luaL_Buffer b;
+  if (info && info->kind != RV_PK_DERIVED) return;
+  luaL_buffinit(L, &b);
+  if (info) {
+    lua_pushfstring(L, "%s: parameter '%s' (%s) is derived and read-only; settable: ",
+                    fn, name, info->meaning);
+    luaL_addvalue(&b);
+  } else {
+    size_t n, k = 0;
+    const rv_param_info *t = rv_param_table(&n);
+    const char *cands[MAXSET + 1];
+    const char *near;
+    for (size_t i = 0; i < n && k < MAXSET; i++) cands[k++] = t[i].name;
+    cands[k++] = "case";
+    near = rvl_nearmiss(name, cands, k);
+    lua_pushfstring(L, "%s: unknown parameter '%s'", fn, name);
+    luaL_addvalue(&b);
+    if (near) {
+      lua_pushfstring(L, " (did you mean '%s'?)", near);
+      luaL_addvalue(&b);
+    }
+    luaL_addstring(&b, "; settable: ");
+  }
+  pushnames(L, &b, 1);
+  luaL_addstring(&b, " case");
+  luaL_pushresult(&b);
+  lua_error(L);
+}
+
+static int names_self(const char *msg, const char *name) {
+  char head[64];
+  snprintf(head, sizeof head, "parameter '%s'", name);
+  return strncmp(msg, head, strlen(head)) == 0;
+}
+
+rv_status rvl_params_apply(rv_params *p, size_t n, const char *const *names,
+                           const double *vals, rv_error *e) {
+  rv_params q = *p;
+  int done[MAXSET] = {0};
+  size_t left = 0;
+  rv_status st;
+  if (n > MAXSET) return rv_seterr(e, RV_EINVAL, "too many settings (%zu)", n);
+  for (size_t c = 0; c < sizeof conflicts / sizeof conflicts[0]; c++) {
+    int a = 0, b = 0;
+    for (size_t i = 0; i < n; i++) {
+      if (strcmp(names[i], conflicts[c][0]) == 0) a = 1;
+      if (strcmp(names[i], conflicts[c][1]) == 0) b = 1;
+    }
+    if (a && b)
+      return rv_seterr(e, RV_EINVAL, "give '%s' or '%s', not both (%s sets %s)",
+                       conflicts[c][0], conflicts[c][1], conflicts[c][0], conflicts[c][1]);
+  }
+  /* Stored ones: each step must leave a valid set, so repeat until no
+  ** setting goes in (lc = 10 needs ac = 4 first, not after). */
+  for (size_t i = 0; i < n; i++) {
+    const rv_param_info *info = rv_param_find(names[i]);
+    if (info == NULL) return rv_param_set(&q, names[i], vals[i], e);
+    if (info->kind == RV_PK_STORED) left++;
+    else done[i] = 2;                       /* after the stored ones */
+  }
+  while (left > 0) {
+    size_t before = left;
+    for (size_t i = 0; i < n; i++)
+      if (!done[i] && rv_param_set(&q, names[i], vals[i], NULL) == RV_OK) {
+        done[i] = 1;
+        left--;
+      }
+    if (left == before) {
+      /* report a value wrong in itself before a combination that is */
+      size_t first = n, own = n;
+      rv_error tmp;
+      for (size_t i = 0; i < n; i++) {
+        if (done[i]) continue;
+        if (first == n) first = i;
+        rv_param_set(&q, names[i], vals[i], &tmp);
+        if (own == n && names_self(tmp.msg, names[i])) own = i;
+      }
+      return rv_param_set(&q, names[own < n ? own : first],
+                          vals[own < n ? own : first], e);
+    }
+  }
+  /* EI and zeta_c, in table order (EI changes fc, on which zeta_c's cmc depends) */
+  {
+    size_t nt;
+    const rv_param_info *t = rv_param_table(&nt);
+    for (size_t k = 0; k < nt; k++) {
+      if (t[k].kind != RV_PK_SETTABLE) continue;
+      for (size_t i = 0; i < n; i++)
+        if (done[i] == 2 && strcmp(names[i], t[k].name) == 0)
+          if ((st = rv_param_set(&q, names[i], vals[i], e)) != RV_OK) return st;
+    }
+  }
+  *p = q;
+  return RV_OK;
+}
+
+static void numerror(lua_State *L, const char *fn, const char *name, int vidx) {
+  const rv_param_info *info = rv_param_find(name);
+  const char *got = rvl_describe(L, vidx);
+  luaL_error(L, "%s: parameter '%s': expected a finite number %s (%s), got %s", fn,
+             name, info->range, info->unit, got);
+}
+
+static void casename(lua_State *L, const char *fn, int vidx, rv_case *c) {
+  rv_error e;
+  if (lua_type(L, vidx) != LUA_TSTRING ||
+      rv_case_parse(lua_tostring(L, vidx), c, &e) != RV_OK) {
+    const char *got = rvl_describe(L, vidx);
+    luaL_error(L, "%s: parameter 'case': expected \"none\", \"damped\" or \"undamped\", got %s",
+               fn, got);
+  }
+}
+
+/* Apply the settings of the table at idx to *p (all or nothing). */
+static void fromtable(lua_State *L, int idx, rv_params *p, const char *fn) {
+  const char *names[MAXSET];
+  double vals[MAXSET];
+  size_t n = 0;
+  rv_params q = *p;
+  rv_case c = p->rodcase;
+  rv_error e;
+  idx = lua_absindex(L, idx);
+  lua_pushnil(L);
+  while (lua_next(L, idx) != 0) {
+    const char *name;
+    if (lua_type(L, -2) != LUA_TSTRING) {
+      const char *got = rvl_describe(L, -2);
+      luaL_error(L, "%s: parameters are named, e.g. %s{ktr = 15e6}, got the key %s", fn,
+                 fn, got);
+    }
+    name = lua_tostring(L, -2);
+    if (strcmp(name, "case") == 0) {
+      casename(L, fn, -1, &c);
+    } else {
+      rvl_checksettable(L, fn, name);
+      if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+        numerror(L, fn, name, -1);
+      if (n == MAXSET) luaL_error(L, "%s: too many parameters", fn);
+      names[n] = name;              /* the key stays in the table meanwhile */
+      vals[n++] = lua_tonumber(L, -1);
+    }
+    lua_pop(L, 1);
+  }
+  if (rvl_params_apply(&q, n, names, vals, &e) != RV_OK) rvl_coreerror(L, fn, &e);
+  q.rodcase = c;
+  *p = q;
+}
+
+/* ---- the object ---- */
+
+int rvl_vehicle_new(lua_State *L) {
+  rv_params p;
+  rv_params_default(&p);
+  if (!lua_isnoneornil(L, 1)) {
+    if (!lua_istable(L, 1)) {
+      const char *got = rvl_describe(L, 1);
+      return luaL_error(L, "vehicle: expected a table of parameters, e.g. vehicle{ktr = 15e6}, got %s",
+                        got);
+    }
+    fromtable(L, 1, &p, "vehicle");
+  }
+  rvl_pushvehicle(L, &p);
+  return 1;
+}
+
+static int v_copy(lua_State *L) {
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, "copy");
+  rv_params p = v->p;
+  if (!lua_isnoneornil(L, 2)) {
+    if (!lua_istable(L, 2)) {
+      const char *got = rvl_describe(L, 2);
+      return luaL_error(L, "copy: expected a table of changes, e.g. v:copy{ctr = 0}, got %s", got);
+    }
+    fromtable(L, 2, &p, "copy");
+  }
+  rvl_pushvehicle(L, &p);
+  return 1;
+}
+
+static int v_set(lua_State *L) {
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, "set");
+  rv_params p = v->p;
+  if (!lua_istable(L, 2)) {
+    const char *got = rvl_describe(L, 2);
+    return luaL_error(L, "set: expected a table of changes, e.g. v:set{ktr = 20e6, ctr = 0}, got %s",
+                      got);
+  }
+  fromtable(L, 2, &p, "set");
+  v->p = p;
+  invalidate(v);
+  lua_settop(L, 1);
+  return 1;
+}
+
+static int v_get(lua_State *L, rvl_vehicle *v, const char *key) {
+  double x;
+  rv_error e = {RV_OK, ""};
+  if (strcmp(key, "case") == 0) {
+    lua_pushstring(L, rv_case_name(v->p.rodcase));
+    return 1;
+  }
+  if (rv_param_find(key) == NULL) return 0;
+  if (rv_param_get(&v->p, key, &x, &e) != RV_OK) rvl_coreerror(L, "vehicle", &e);
+  lua_pushnumber(L, x);
+  return 1;
+}
+
+static int v_index(lua_State *L) {
+  rvl_vehicle *v = luaL_checkudata(L, 1, RVL_VEHICLE);
+  const char *key;
+  if (lua_type(L, 2) != LUA_TSTRING) {
+    const char *got = rvl_describe(L, 2);
+    return luaL_error(L, "vehicle: fields are named by strings (v.ktr, v:rms{...}), got %s", got);
+  }
+  key = lua_tostring(L, 2);
+  lua_pushvalue(L, 2);
+  if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL) return 1;
+  lua_pop(L, 1);
+  if (v_get(L, v, key)) return 1;
+  {
+    luaL_Buffer b;
+    size_t n, k = 0;
+    const rv_param_info *t = rv_param_table(&n);
+    const char *cands[MAXSET + 1], *near;
+    for (size_t i = 0; i < n && k < MAXSET; i++) cands[k++] = t[i].name;
+    cands[k++] = "case";
+    near = rvl_nearmiss(key, cands, k);
+    luaL_buffinit(L, &b);
+    lua_pushfstring(L, "vehicle: no parameter or method '%s'", key);
+    luaL_addvalue(&b);
+    if (near) {
+      lua_pushfstring(L, " (did you mean '%s'?)", near);
+      luaL_addvalue(&b);
+    }
+    luaL_addstring(&b, "; parameters: ");
+    pushnames(L, &b, 0);
+    luaL_addstring(&b, " case (help \"vehicle\" lists the methods)");
+    luaL_pushresult(&b);
+    return lua_error(L);
+  }
+}
+
+static int v_newindex(lua_State *L) {
+  rvl_vehicle *v = luaL_checkudata(L, 1, RVL_VEHICLE);
+  const char *key;
+  rv_error e = {RV_OK, ""};
+  if (lua_type(L, 2) != LUA_TSTRING) {
+    const char *got = rvl_describe(L, 2);
+    return luaL_error(L, "vehicle: parameters are named by strings (v.ktr = 20e6), got %s", got);
+  }
+  key = lua_tostring(L, 2);
+  if (strcmp(key, "case") == 0) {
+    rv_case c;
+    casename(L, "vehicle", 3, &c);
+    if (c != v->p.rodcase) {
+      v->p.rodcase = c;
+      invalidate(v);
+    }
+    return 0;
+  }
+  rvl_checksettable(L, "vehicle", key);
+  if (lua_type(L, 3) != LUA_TNUMBER || !isfinite(lua_tonumber(L, 3)))
+    numerror(L, "vehicle", key, 3);
+  if (rv_param_set(&v->p, key, lua_tonumber(L, 3), &e) != RV_OK) {
+    if (e.code == RV_EINVAL && !names_self(e.msg, key)) {
+      char num[40];
+      rvl_fmtnum(num, sizeof num, lua_tonumber(L, 3));
+      return luaL_error(L, "vehicle: %s = %s would make %s (change them together: v:set{%s = %s, ...})",
+                        key, num, e.msg, key, num);
+    }
+    return rvl_coreerror(L, "vehicle", &e);
+  }
+  invalidate(v);
+  return 0;
+}
+
+static int v_gc(lua_State *L) {
+  rvl_vehicle *v = luaL_checkudata(L, 1, RVL_VEHICLE);
+  invalidate(v);
+  return 0;
+}
+
+/* vehicle{case = "damped", ktr = 20000000}: what differs from the paper */
+static int v_tostring(lua_State *L) {
+  rvl_vehicle *v = luaL_checkudata(L, 1, RVL_VEHICLE);
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  lua_pushfstring(L, "vehicle{case = \"%s\"", rv_case_name(v->p.rodcase));
+  luaL_addvalue(&b);
+  for (size_t i = 0; i < n; i++) {
+    double x;
+    char num[40];
+    if (t[i].kind != RV_PK_STORED) continue;
+    if (rv_param_get(&v->p, t[i].name, &x, NULL) != RV_OK || x == t[i].deflt) continue;
+    rvl_fmtexact(num, sizeof num, x);
+    lua_pushfstring(L, ", %s = %s", t[i].name, num);
+    luaL_addvalue(&b);
+  }
+  luaL_addchar(&b, '}');
+  luaL_pushresult(&b);
+  return 1;
+}
+
+/* Names for the REPL's completion: after ':' the methods; after '.' the
+** parameters and case too. */
+static int v_complete(lua_State *L) {
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  lua_Integer k = 0;
+  int methods_only = lua_type(L, 2) == LUA_TSTRING && strcmp(lua_tostring(L, 2), ":") == 0;
+  lua_newtable(L);
+  lua_getfield(L, LUA_REGISTRYINDEX, METHODS);
+  lua_pushnil(L);
+  while (lua_next(L, -2) != 0) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      lua_pushvalue(L, -1);
+      lua_rawseti(L, -4, ++k);
+    }
+  }
+  lua_pop(L, 1);
+  if (methods_only) return 1;
+  for (size_t i = 0; i < n; i++) {
+    lua_pushstring(L, t[i].name);
+    lua_rawseti(L, -2, ++k);
+  }
+  lua_pushliteral(L, "case");
+  lua_rawseti(L, -2, ++k);
+  return 1;
+}
+
+static const char *kindname(rv_param_kind k) {
+  return k == RV_PK_STORED ? "stored" : k == RV_PK_SETTABLE ? "settable" : "derived";
+}
+
+/* v:params(): a list of records, and each value by name too. */
+static int v_params(lua_State *L) {
+  rvl_vehicle *v = rvl_checkvehicle(L, 1, "params");
+  size_t n;
+  const rv_param_info *t = rv_param_table(&n);
+  lua_createtable(L, (int)n, (int)n + 1);
+  for (size_t i = 0; i < n; i++) {
+    double x;
+    rv_error e = {RV_OK, ""};
+    if (rv_param_get(&v->p, t[i].name, &x, &e) != RV_OK) rvl_coreerror(L, "params", &e);
+    lua_createtable(L, 0, 9);
+    lua_pushstring(L, t[i].name);    lua_setfield(L, -2, "name");
+    lua_pushstring(L, t[i].symbol);  lua_setfield(L, -2, "symbol");
+    lua_pushnumber(L, x);            lua_setfield(L, -2, "value");
+    lua_pushstring(L, t[i].unit);    lua_setfield(L, -2, "unit");
+    lua_pushstring(L, t[i].meaning); lua_setfield(L, -2, "meaning");
+    lua_pushstring(L, kindname(t[i].kind)); lua_setfield(L, -2, "kind");
+    lua_pushboolean(L, t[i].kind != RV_PK_STORED); lua_setfield(L, -2, "derived");
+    lua_pushstring(L, t[i].range);   lua_setfield(L, -2, "range");
+    if (t[i].kind == RV_PK_STORED) {
+      lua_pushnumber(L, t[i].deflt);
+      lua_setfield(L, -2, "default");
+    }
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+    lua_pushnumber(L, x);
+    lua_setfield(L, -2, t[i].name);
+  }
+  lua_pushstring(L, rv_case_name(v->p.rodcase));
+  lua_setfield(L, -2, "case");
+  rvl_settype(L, -1, "params");
+  return 1;
+}
+
+void rvl_vehicle_addmethods(lua_State *L, const luaL_Reg *l) {
+  lua_getfield(L, LUA_REGISTRYINDEX, METHODS);
+  luaL_setfuncs(L, l, 0);
+  lua_pop(L, 1);
+}
+
+void rvl_vehicle_register(lua_State *L) {
+  static const luaL_Reg methods[] = {
+    {"copy", v_copy}, {"set", v_set}, {"params", v_params}, {NULL, NULL}
+  };
+  static const luaL_Reg meta[] = {
+    {"__newindex", v_newindex}, {"__gc", v_gc}, {"__tostring", v_tostring},
+    {"__complete", v_complete}, {NULL, NULL}
+  };
+  lua_newtable(L);
+  lua_pushvalue(L, -1);
+  lua_setfield(L, LUA_REGISTRYINDEX, METHODS);
+  luaL_setfuncs(L, methods, 0);
+  luaL_newmetatable(L, RVL_VEHICLE);
+  luaL_setfuncs(L, meta, 0);
+  lua_pushvalue(L, -2);
+  lua_pushcclosure(L, v_index, 1);
+  lua_setfield(L, -2, "__index");
+  lua_pushliteral(L, RVL_VEHICLE);
+  lua_setfield(L, -2, "__metatable");
+  lua_pop(L, 1);                      /* leaves the method table */
+}

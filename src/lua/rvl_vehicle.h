@@ -1,0 +1,51 @@
+/*
+** rvl_vehicle.h -- the vehicle object: a parameter set with a cache of
+** what is built from it (the model, a prepared grid for the last band, the
+** modes), invalidated whenever a parameter changes.
+*/
+#ifndef RVL_VEHICLE_H
+#define RVL_VEHICLE_H
+
+#include <lua.h>
+#include <lauxlib.h>
+#include "railvib.h"
+
+typedef struct rvl_vehicle {
+  rv_params p;
+  int have_model, have_modes;
+  rv_model m;
+  rv_modes modes;
+  rv_prep *prep;            /* for the band [pfmin, pfmax], or NULL */
+  double pfmin, pfmax;
+} rvl_vehicle;
+
+/* The vehicle at idx, or an error telling how to call fn (with a colon). */
+rvl_vehicle *rvl_checkvehicle(lua_State *L, int idx, const char *fn);
+/* A new vehicle with parameters p on the stack. */
+rvl_vehicle *rvl_pushvehicle(lua_State *L, const rv_params *p);
+
+/* The cached model, the prepared grid for a band, the modes. */
+const rv_model *rvl_vehicle_model(lua_State *L, rvl_vehicle *v, const char *fn);
+rv_prep *rvl_vehicle_prep(lua_State *L, rvl_vehicle *v, double fmin,
+                          double fmax, const char *fn);
+const rv_modes *rvl_vehicle_modes(lua_State *L, rvl_vehicle *v, const char *fn);
+
+/* Apply n settings name = value to *p as one change: the stored parameters
+** in any order that is valid, then EI and zeta_c (which derive fc and cmc
+** from the others).  On error *p is unchanged and e tells why. */
+rv_status rvl_params_apply(rv_params *p, size_t n, const char *const *names,
+                           const double *vals, rv_error *e);
+
+/* Check that name may be set from a script; raises "fn: ..." naming the
+** allowed names (with a near miss) otherwise. */
+void rvl_checksettable(lua_State *L, const char *fn, const char *name);
+
+/* Add methods to the vehicle method table (railvib.vehicle_methods). */
+void rvl_vehicle_addmethods(lua_State *L, const luaL_Reg *l);
+/* Register the type; pushes the method table. */
+void rvl_vehicle_register(lua_State *L);
+
+/* The constructor, vehicle() / vehicle{...}. */
+int rvl_vehicle_new(lua_State *L);
+
+#endif

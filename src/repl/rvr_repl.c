@@ -1,0 +1,337 @@
+/*
+** rvr_repl.c -- the read-eval-print loop (see rvr_repl.h).
+**
+** readline is driven through its callback interface: the loop waits in
+** pselect with the prompt's signals blocked everywhere else, so a Ctrl-C
+** at the prompt is seen at once, handled outside the signal handler, and
+** never longjmps through readline; Ctrl-Z, SIGTERM and SIGHUP give the
+** terminal back before they stop or end the program.
+*/
+#include <errno.h>
+#include <locale.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/select.h>
+#include <unistd.h>
+
+#include <lua.h>
+#include <lauxlib.h>
+#include <readline/readline.h>
+#include <readline/history.h>
+
+#include "rvr_complete.h"
+#include "rvr_history.h"
+#include "rvr_repl.h"
+#include "rvr_run.h"
+
+#define PROMPT1 "> "
+#define PROMPT2 ">> "
+#define EOFMARK "<eof>"
+#define CHUNKNAME "=stdin"
+
+/* Results of reading a line. */
+enum { GOT_LINE, GOT_EOF, GOT_INTR };
+/* loadline's answer besides Lua statuses: input ended. */
+#define STATUS_END (-1)
+/* multiline's answer when Ctrl-C dropped the statement. */
+#define STATUS_DROP (-2)
+
+static int use_readline = 0;
+
+/* ---------------------------------------------------------------------- */
+/* Reading a line with readline's callback interface.                     */
+
+static volatile sig_atomic_t got_int = 0, got_winch = 0, got_other = 0;
+static char *cb_line = NULL;
+static int cb_done = 0;
+
+/* Signals handled at the prompt besides SIGWINCH: Ctrl-C, Ctrl-Z, and the
+** ones that end the program, which must first give the terminal back. */
+static const int prompt_signals[] = { SIGINT, SIGTSTP, SIGTERM, SIGHUP };
+#define NPROMPTSIG (sizeof prompt_signals / sizeof prompt_signals[0])
+
+static void on_prompt_signal(int sig) {
+  if (sig == SIGINT) got_int = 1;
+  else if (sig == SIGWINCH) got_winch = 1;
+  else got_other = sig;
+}
+
+static void on_line(char *line) {
+  cb_line = line;
+  cb_done = 1;
+  rl_callback_handler_remove();   /* terminal back to normal for Lua */
+}
+
+static void set_handler(int sig, void (*h)(int), int flags) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = h;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = flags;
+  sigaction(sig, &sa, NULL);
+}
+
+/* Take sig (blocked and pending handling) with its default action: stop
+** (Ctrl-Z) or end, with the terminal restored first; back from a stop,
+** readline's terminal mode and the line are restored. */
+static void take_signal(int sig) {
+  sigset_t one;
+  sigemptyset(&one);
+  sigaddset(&one, sig);
+  rl_deprep_terminal();
+  set_handler(sig, SIG_DFL, 0);
+  raise(sig);                               /* pending while blocked... */
+  sigprocmask(SIG_UNBLOCK, &one, NULL);     /* ...and acted on here */
+  sigprocmask(SIG_BLOCK, &one, NULL);
+  set_handler(sig, on_prompt_signal, 0);
+  rl_prep_terminal(1);
+  rl_forced_update_display();
+}
+
+static int rl_getline(const char *prompt, char **out) {
+  struct sigaction old[NPROMPTSIG];
+  sigset_t block, orig;
+  sigemptyset(&block);
+  sigaddset(&block, SIGWINCH);
+  for (size_t i = 0; i < NPROMPTSIG; i++) sigaddset(&block, prompt_signals[i]);
+  sigprocmask(SIG_BLOCK, &block, &orig);
+  for (size_t i = 0; i < NPROMPTSIG; i++) {   /* leave ignored ones ignored */
+    sigaction(prompt_signals[i], NULL, &old[i]);
+    if (old[i].sa_handler != SIG_IGN)
+      set_handler(prompt_signals[i], on_prompt_signal, 0);
+  }
+  got_int = got_other = 0;
+  cb_line = NULL;
+  cb_done = 0;
+  rl_callback_handler_install(prompt, on_line);
+  int result;
+  for (;;) {
+    if (got_winch) {
+      got_winch = 0;
+      rl_resize_terminal();
+    }
+    if (got_other) {
+      int sig = got_other;
+      got_other = 0;
+      take_signal(sig);
+    }
+    if (got_int) {                /* drop the line, stay at the prompt */
+      got_int = 0;
+      /* show it, then leave the terminal as after an accepted line; the
+      ** newline goes first, since restoring the terminal may write "\r" */
+      rl_point = rl_end;
+      rl_redisplay();
+      fputs("^C", rl_outstream);
+      rl_crlf();
+      fflush(rl_outstream);
+      rl_free_line_state();
+      rl_callback_sigcleanup();
+      rl_callback_handler_remove();
+      result = GOT_INTR;
+      break;
+    }
+    if (cb_done) {
+      result = cb_line ? GOT_LINE : GOT_EOF;
+      break;
+    }
+    int fd = fileno(rl_instream);
+    fd_set fds;
+    FD_ZERO(&fds);
+    FD_SET(fd, &fds);
+    int r = pselect(fd + 1, &fds, NULL, NULL, NULL, &orig);
+    if (r < 0 && errno != EINTR) {  /* cannot read: as end of input */
+      rl_callback_handler_remove();
+      result = GOT_EOF;
+      break;
+    }
+    if (r > 0) rl_callback_read_char();
+  }
+  for (size_t i = 0; i < NPROMPTSIG; i++)
+    sigaction(prompt_signals[i], &old[i], NULL);
+  sigprocmask(SIG_SETMASK, &orig, NULL);
+  *out = cb_line;
+  cb_line = NULL;
+  return result;
+}
+
+/* Without a terminal: plain lines, prompts still shown. */
+static int plain_getline(const char *prompt, char **out) {
+  fputs(prompt, stdout);
+  fflush(stdout);
+  char *buf = NULL;
+  size_t cap = 0;
+  ssize_t n = getline(&buf, &cap, stdin);
+  if (n < 0) {
+    free(buf);
+    *out = NULL;
+    return GOT_EOF;
+  }
+  if (n > 0 && buf[n - 1] == '\n') buf[--n] = '\0';
+  *out = buf;
+  return GOT_LINE;
+}
+
+/* ---------------------------------------------------------------------- */
+/* Lines to chunks, as lua.c does.                                        */
+
+/* The prompt: the string global _PROMPT or _PROMPT2 (raw), or a default. */
+static const char *get_prompt(lua_State *L, int firstline) {
+  lua_rawgeti(L, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+  lua_pushstring(L, firstline ? "_PROMPT" : "_PROMPT2");
+  int t = lua_rawget(L, -2);
+  lua_remove(L, -2);
+  if (t == LUA_TSTRING) return lua_tostring(L, -1);   /* kept on the stack */
+  lua_pop(L, 1);
+  lua_pushstring(L, firstline ? PROMPT1 : PROMPT2);
+  return lua_tostring(L, -1);
+}
+
+/* Read a line and push it; GOT_LINE, GOT_EOF or GOT_INTR (nothing pushed). */
+static int pushline(lua_State *L, int firstline) {
+  const char *prompt = get_prompt(L, firstline);
+  char *line;
+  int r = use_readline ? rl_getline(prompt, &line)
+                       : plain_getline(prompt, &line);
+  lua_pop(L, 1);                  /* prompt */
+  if (r != GOT_LINE) return r;
+  if (use_readline) rvr_history_add(line);
+  lua_pushstring(L, line);
+  free(line);
+  return GOT_LINE;
+}
+
+/* Try the line as an expression: "return <line>;". */
+static int addreturn(lua_State *L) {
+  const char *line = lua_tostring(L, -1);
+  const char *retline = lua_pushfstring(L, "return %s;", line);
+  int status = luaL_loadbuffer(L, retline, strlen(retline), CHUNKNAME);
+  if (status == LUA_OK) lua_remove(L, -2);
+  else lua_pop(L, 2);
+  return status;
+}
+
+/* A syntax error at the end of the text: the statement may go on. */
+static int incomplete(lua_State *L, int status) {
+  if (status == LUA_ERRSYNTAX) {
+    size_t len, mark = sizeof(EOFMARK) - 1;
+    const char *msg = lua_tolstring(L, -1, &len);
+    if (msg != NULL && len >= mark && strcmp(msg + len - mark, EOFMARK) == 0) {
+      lua_pop(L, 1);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+/* Compile the line as a statement, reading more lines while incomplete. */
+static int multiline(lua_State *L) {
+  for (;;) {
+    size_t len;
+    const char *text = lua_tolstring(L, 1, &len);
+    int status = luaL_loadbuffer(L, text, len, CHUNKNAME);
+    if (!incomplete(L, status)) return status;
+    int r = pushline(L, 0);
+    if (r == GOT_EOF) return STATUS_END;
+    if (r == GOT_INTR) return STATUS_DROP;
+    lua_pushliteral(L, "\n");
+    lua_insert(L, -2);
+    lua_concat(L, 3);
+  }
+}
+
+/* Read and compile one statement: its function (or error message) on the
+** stack, or STATUS_END. */
+static int loadline(lua_State *L) {
+  for (;;) {
+    lua_settop(L, 0);
+    int r = pushline(L, 1);
+    if (r == GOT_EOF) return STATUS_END;
+    if (r == GOT_INTR) continue;
+    int status = addreturn(L);
+    if (status != LUA_OK) status = multiline(L);
+    if (status == STATUS_END) return STATUS_END;
+    if (status == STATUS_DROP) continue;
+    lua_remove(L, 1);             /* the text */
+    return status;
+  }
+}
+
+/* Print the values on the stack (called protected): railvib.repl_print
+** if it is a function, else luaL_tolstring separated by tabs. */
+static int print_values(lua_State *L) {
+  int n = lua_gettop(L);
+  luaL_checkstack(L, LUA_MINSTACK, "too many results to print");
+  lua_rawgeti(L, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+  lua_pushliteral(L, "railvib");
+  if (lua_rawget(L, -2) == LUA_TTABLE) {
+    lua_pushliteral(L, "repl_print");
+    if (lua_rawget(L, -2) == LUA_TFUNCTION) {
+      lua_insert(L, 1);
+      lua_settop(L, n + 1);
+      lua_call(L, n, 0);
+      return 0;
+    }
+  }
+  lua_settop(L, n);
+  for (int i = 1; i <= n; i++) {
+    size_t len;
+    const char *s = luaL_tolstring(L, i, &len);
+    if (i > 1) fputc('\t', stdout);
+    fwrite(s, 1, len, stdout);
+    lua_pop(L, 1);
+  }
+  fputc('\n', stdout);
+  fflush(stdout);
+  return 0;
+}
+
+static void print_results(lua_State *L) {
+  int n = lua_gettop(L);
+  if (n == 0) return;
+  if (!lua_checkstack(L, 2)) { lua_settop(L, 0); return; }
+  lua_pushcfunction(L, print_values);
+  lua_insert(L, 1);
+  int status = rvr_docall(L, n, 0);
+  if (status != LUA_OK) {
+    const char *msg = lua_tostring(L, -1);
+    lua_pushfstring(L, "error printing the result (%s)", msg ? msg : "?");
+    lua_remove(L, -2);
+    rvr_report(L, status);
+  }
+}
+
+void rvr_repl(lua_State *L) {
+  const char *oldname = rvr_progname;
+  rvr_progname = NULL;
+  use_readline = isatty(STDIN_FILENO);
+  if (use_readline) {
+    setlocale(LC_CTYPE, "");      /* readline edits UTF-8 as characters */
+    rl_catch_signals = 0;         /* signals are ours: see rl_getline */
+    rl_catch_sigwinch = 0;
+    set_handler(SIGWINCH, on_prompt_signal, SA_RESTART);
+    rvr_complete_init(L);
+    rvr_history_open();
+  }
+  int status;
+  while ((status = loadline(L)) != STATUS_END) {
+    if (status == LUA_OK) status = rvr_docall(L, 0, LUA_MULTRET);
+    if (status == LUA_OK) print_results(L);
+    else {
+      if (use_readline && rvr_sigint_seen()) fputc('\n', stdout);  /* after ^C */
+      rvr_report(L, status);
+    }
+    lua_settop(L, 0);
+  }
+  lua_settop(L, 0);
+  fputc('\n', stdout);
+  fflush(stdout);
+  if (use_readline) {
+    rvr_history_close();
+    set_handler(SIGWINCH, SIG_DFL, 0);
+    rl_callback_handler_remove();
+    clear_history();
+  }
+  rvr_progname = oldname;
+}

@@ -1,0 +1,117 @@
+/*
+** rvr_run.c -- protected calls, interrupts and error reports (see rvr_run.h).
+*/
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <lua.h>
+#include <lauxlib.h>
+
+#include "rvl.h"         /* the binding: rvl_open, rvl_interrupted */
+#include "rvr_run.h"
+
+const char *rvr_progname = "railvib";
+
+/* The state running under rvr_docall, for the signal handler. */
+static lua_State *volatile running = NULL;
+static volatile sig_atomic_t seen = 0;
+
+void rvr_message(const char *pname, const char *msg) {
+  if (pname != NULL) fprintf(stderr, "%s: ", pname);
+  fprintf(stderr, "%s\n", msg);
+  fflush(stderr);
+}
+
+int rvr_report(lua_State *L, int status) {
+  if (status != LUA_OK) {
+    const char *msg = lua_tostring(L, -1);
+    rvr_message(rvr_progname, msg ? msg : "(error object is not a string)");
+    lua_pop(L, 1);
+  }
+  return status;
+}
+
+/* Message handler: a traceback for strings, __tostring for objects that
+** have one, a plain description otherwise. */
+static int msghandler(lua_State *L) {
+  const char *msg = lua_tostring(L, 1);
+  if (msg == NULL) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
+      return 1;
+    msg = lua_pushfstring(L, "(error object is a %s value)",
+                          luaL_typename(L, 1));
+  }
+  luaL_traceback(L, L, msg, 1);
+  return 1;
+}
+
+static void on_sigint(int sig);
+
+static void set_sigint(void (*handler)(int)) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;          /* no SA_RESTART: a blocked io.read returns */
+  sigaction(SIGINT, &sa, NULL);
+}
+
+/* The hook set by the handler.  If the binding's C code already took the
+** interrupt (it clears the flag when it raises), the hook only removes
+** itself: raising again would hit the message handler of that error. */
+static void stop_hook(lua_State *L, lua_Debug *ar) {
+  (void)ar;
+  lua_sethook(L, NULL, 0, 0);
+  set_sigint(on_sigint);
+  if (rvl_interrupted) {
+    rvl_interrupted = 0;
+    luaL_error(L, "interrupted!");
+  }
+}
+
+/* A first Ctrl-C asks politely (flag and hook); until the hook runs the
+** signal is back to its default, so a second Ctrl-C ends a program stuck
+** in C code that never looks at the flag (as lua.c does). */
+static void on_sigint(int sig) {
+  signal(sig, SIG_DFL);
+  seen = 1;
+  rvl_interrupted = 1;
+  lua_State *L = running;
+  if (L != NULL)
+    lua_sethook(L, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+}
+
+/* Whether SIGINT was ignored when the program started (a background job
+** of a script): it then stays ignored. */
+static int sigint_ignored(void) {
+  static int known = 0, ignored = 0;
+  if (!known) {
+    struct sigaction sa;
+    ignored = sigaction(SIGINT, NULL, &sa) == 0 && sa.sa_handler == SIG_IGN;
+    known = 1;
+  }
+  return ignored;
+}
+
+int rvr_docall(lua_State *L, int narg, int nres) {
+  int base = lua_gettop(L) - narg;
+  int handle = !sigint_ignored();
+  lua_pushcfunction(L, msghandler);
+  lua_insert(L, base);
+  rvl_interrupted = 0;
+  seen = 0;
+  running = L;
+  if (handle) set_sigint(on_sigint);
+  int status = lua_pcall(L, narg, nres, base);
+  if (handle) set_sigint(SIG_DFL);
+  running = NULL;
+  lua_sethook(L, NULL, 0, 0);   /* an interrupt not yet seen by Lua */
+  rvl_interrupted = 0;
+  lua_remove(L, base);
+  return status;
+}
+
+int rvr_sigint_seen(void) {
+  return seen;
+}

@@ -1,0 +1,222 @@
+#!/usr/bin/env perl
+# cli.t -- the command line without a terminal: options, arg, scripts, stdin,
+# exit statuses, the init file, the Lua path, SIGINT.  With RAILVIB_VALGRIND=1
+# every run is wrapped in valgrind (its errors exit 99).
+use strict;
+use warnings;
+use FindBin;
+use lib "$FindBin::Bin/repl";
+use RVTest;
+use Test::More;
+use Time::HiRes qw(sleep time);
+use POSIX qw(:sys_wait_h);
+
+my $prog = RVTest::program();
+BAIL_OUT("no program at $prog (build it first)") unless -x $prog;
+
+my $tmp = RVTest::tmpdir();
+my $env = RVTest::clean_env($tmp);
+my $home = $env->{HOME};
+
+sub rv {
+    my (@args) = @_;
+    my %o = (ref $args[-1] eq 'HASH') ? %{ pop @args } : ();
+    return RVTest::run(args => \@args, env => $o{env} // $env, %o);
+}
+
+# status, stdout and stderr in one go
+sub check {
+    my ($r, $status, $out, $err, $name) = @_;
+    my $ok = !$r->{timedout} && $r->{status} == $status
+        && (!defined $out || $r->{out} =~ $out)
+        && (!defined $err || $r->{err} =~ $err);
+    ok($ok, $name) or diag("status $r->{status}" . ($r->{timedout} ? ' (timed out)' : '')
+                          . "\nstdout:\n$r->{out}\nstderr:\n$r->{err}");
+}
+
+# ---- -v, -h, usage errors ------------------------------------------------
+check(rv('-v'), 0, qr/^railvib \d+\.\d+\S* \(Lua 5\.4[^)]*\)\n\z/, qr/^\z/, '-v prints the version and exits 0');
+check(rv('--version'), 0, qr/^railvib \d/, undef, '--version too');
+for my $h ('-h', '--help') {
+    check(rv($h), 0, qr/^usage: railvib \[options\] \[script \[args\]\]\n(?:.*\n)*\s+-e stat/, qr/^\z/,
+          "$h prints the usage and the options to stdout, exit 0");
+}
+check(rv('-x'), 2, qr/^\z/, qr/^railvib: unrecognized option '-x'\nusage: railvib \[options\] \[script \[args\]\]\n/,
+      'an unknown option: message and usage line on stderr, exit 2');
+check(rv('--frobnicate'), 2, undef, qr/unrecognized option '--frobnicate'/, 'an unknown long option: exit 2');
+check(rv('-e'), 2, undef, qr/^railvib: option needs an argument: '-e'\nusage:/, '-e without its argument: exit 2');
+check(rv('-l'), 2, undef, qr/'-l'\nusage:/, '-l without its argument: exit 2');
+check(rv('-e', '-i'), 2, undef, qr/usage:/, '-e followed by an option: exit 2');
+check(rv('-vx'), 2, undef, qr/unrecognized option '-vx'/, 'options do not combine (like lua): exit 2');
+check(rv('--params-doc'), 2, undef, qr/usage:/, '--params-doc without a format: exit 2');
+check(rv('--params-doc', 'pdf'), 2, undef, qr/expected man or markdown, got 'pdf'/, '--params-doc with a bad format: exit 2');
+
+# ---- -e, -l, arg -----------------------------------------------------------
+check(rv('-e', 'print(1+1)'), 0, qr/^2\n\z/, qr/^\z/, '-e runs a statement; no REPL or stdin afterwards');
+check(rv('-eprint(3)'), 0, qr/^3\n\z/, undef, '-eSTAT attached');
+check(rv('-e', 'x = 2', '-e', 'print(x * 21)'), 0, qr/^42\n\z/, undef, 'several -e run in order');
+check(rv('-e', 'error("bad")'), 1, qr/^\z/,
+      qr/^railvib: \(command line\):1: bad\nstack traceback:\n/, 'an error in -e: message, traceback, exit 1');
+check(rv('-e', 'x = = 1'), 1, undef, qr/^railvib: \(command line\):1: unexpected symbol near '='\n/,
+      'a syntax error in -e: exit 1');
+check(rv('-e', 'print(type(vehicle), type(railvib))'), 0, qr/^function\s+table\n/, undef,
+      'the binding is loaded: vehicle and railvib exist');
+RVTest::write_file("$tmp/mods/mymod.lua", "return {answer = 42}\n");
+check(rv('-l', 'mymod', '-e', 'print(mymod.answer)', { dir => "$tmp/mods" }), 0, qr/^42\n/, undef,
+      '-l mod sets the global mod');
+check(rv('-l', 'm=mymod', '-e', 'print(m.answer, mymod)', { dir => "$tmp/mods" }), 0, qr/^42\s+nil\n/, undef,
+      '-l g=mod sets the global g');
+check(rv('-l', 'nosuchmod'), 1, undef, qr/module 'nosuchmod' not found/, '-l with a missing module: exit 1');
+
+RVTest::write_file("$tmp/args.lua", <<'EOF');
+local a, b = ...
+print("dots", a, b, select('#', ...))
+print("arg", arg[0]:match("[^/]*$"), arg[1], arg[2], #arg)
+local i = -1
+while arg[i] do io.write("neg", i, "=", arg[i], " "); i = i - 1 end
+print()
+EOF
+my $r = rv('-e', 'x=1', "$tmp/args.lua", 'one', '-e');
+check($r, 0, qr/^dots\s+one\s+-e\s+2\narg\s+args\.lua\s+one\s+-e\s+2\nneg-1=x=1 neg-2=-e neg-3=\S*railvib $/m,
+      undef, 'script arguments: ..., arg[0] the script, arg[1..], negative indices the interpreter and options');
+check(rv('--', "$tmp/args.lua", '-v'), 0, qr/^dots\s+-v\s+nil\s+1\n/, undef, '-- ends the options');
+check(rv('-e', 'print(arg[0], arg[1], #arg)'), 0, qr/^\S*railvib\s+-e\s+2\n/, undef,
+      'with no script, arg[0] is the program and the options are positive (as in lua)');
+check(rv('-', 'a', 'b', { stdin => "print('stdin', ...)\nprint(arg[0])\n" }), 0,
+      qr/^stdin\s+a\s+b\n-\n\z/, undef, '- runs stdin as the script, with arguments');
+
+# ---- scripts -----------------------------------------------------------------
+RVTest::write_file("$tmp/err.lua", "local x = 1\nlocal function f() error('boom') end\nf()\n");
+check(rv("$tmp/err.lua"), 1, qr/^\z/,
+      qr/^railvib: \Q$tmp\E\/err\.lua:2: boom\nstack traceback:\n(?:\t.*\n)*\t\Q$tmp\E\/err\.lua:3: in main chunk\n/,
+      'a script error: file:line: message and a traceback on stderr, exit 1');
+RVTest::write_file("$tmp/syn.lua", "x = 1\nif then\n");
+check(rv("$tmp/syn.lua"), 1, undef, qr/^railvib: \Q$tmp\E\/syn\.lua:2: unexpected symbol near 'then'\n/,
+      'a syntax error in a script: exit 1');
+check(rv("$tmp/missing.lua"), 1, undef, qr/^railvib: cannot open \Q$tmp\E\/missing\.lua/, 'a missing script: exit 1');
+RVTest::write_file("$tmp/obj.lua", "error(setmetatable({}, {__tostring = function() return 'custom object' end}))\n");
+check(rv("$tmp/obj.lua"), 1, undef, qr/^railvib: custom object\n/, 'an error object with __tostring');
+RVTest::write_file("$tmp/tab.lua", "error({})\n");
+check(rv("$tmp/tab.lua"), 1, undef, qr/^railvib: \(error object is a table value\)/, 'an error object without one');
+RVTest::write_file("$tmp/exit.lua", "print('before') os.exit(5)\n");
+check(rv("$tmp/exit.lua"), 5, qr/^before\n\z/, undef, 'os.exit(5) exits 5');
+RVTest::write_file("$tmp/ok.lua", "print('fine')\n");
+check(rv("$tmp/ok.lua"), 0, qr/^fine\n\z/, qr/^\z/, 'a good script: exit 0, nothing on stderr');
+check(rv('-W', '-e', 'warn("careful")'), 0, undef, qr/^Lua warning: careful\n/, '-W turns warnings on');
+check(rv('-e', 'warn("quiet")'), 0, undef, qr/^\z/, 'warnings are off by default');
+
+# ---- stdin not a terminal ---------------------------------------------------------
+check(rv({ stdin => "x = 40\nprint(x + 2)\n" }), 0, qr/^42\n\z/, qr/^\z/,
+      'stdin not a terminal, no script: the program is read from stdin, no prompts, no banner');
+check(rv({ stdin => "print('a')\nerror('in stdin')\n" }), 1, qr/^a\n\z/, qr/^railvib: stdin:2: in stdin\n/,
+      'an error in the program on stdin: exit 1');
+check(rv('-i', { stdin => "1+1\nfor i = 1, 2 do\nprint(i)\nend\nerror('e')\nprint('after')\n" }), 0,
+      qr/^railvib \d\S* \(Lua[^\n]*\n> 2\n> >> >> 1\n2\n> > after\n> \n\z/, qr/^stdin:1: e\nstack traceback:/,
+      '-i with a pipe: prompts, auto-print, continuation, errors without stopping');
+check(rv('-i', { stdin => "_PROMPT = 'rv> '\n_PROMPT2 = '..> '\nif true then\nend\n" }), 0,
+      qr/^railvib [^\n]*\n> rv> rv> \.\.> rv> \n\z/, undef, '_PROMPT and _PROMPT2 set the prompts');
+check(rv('-i', "$tmp/ok.lua", { stdin => "print('in repl')\n" }), 0, qr/^fine\nrailvib [^\n]*\n> in repl\n> \n\z/,
+      undef, '-i after a script');
+
+# ---- init file ------------------------------------------------------------------
+RVTest::write_file("$home/.config/railvib/init.lua", "from_init = 'home init'\n");
+check(rv('-e', 'print(from_init)'), 0, qr/^home init\n/, undef, 'the init file ~/.config/railvib/init.lua runs first');
+check(rv('-E', '-e', 'print(from_init)'), 0, qr/^nil\n/, undef, '-E skips it');
+RVTest::write_file("$tmp/xdg/railvib/init.lua", "from_init = 'xdg init'\n");
+check(rv('-e', 'print(from_init)', { env => { %$env, XDG_CONFIG_HOME => "$tmp/xdg" } }), 0, qr/^xdg init\n/, undef,
+      '$XDG_CONFIG_HOME/railvib/init.lua');
+check(rv('-e', 'print(from_init)', { env => { %$env, XDG_CONFIG_HOME => "relative" } }), 0, qr/^home init\n/, undef,
+      'a relative XDG_CONFIG_HOME is ignored (XDG spec)');
+RVTest::write_file("$tmp/other_init.lua", "from_init = 'named init'\n");
+check(rv('-e', 'print(from_init)', { env => { %$env, RAILVIB_INIT => "$tmp/other_init.lua" } }), 0,
+      qr/^named init\n/, undef, 'RAILVIB_INIT names the init file');
+check(rv('-e', 'print(from_init)', { env => { %$env, RAILVIB_INIT => "" } }), 0, qr/^nil\n/, undef,
+      'an empty RAILVIB_INIT means none');
+check(rv('-e', 'print(1)', { env => { %$env, RAILVIB_INIT => "$tmp/nope.lua" } }), 1, undef,
+      qr/cannot open \Q$tmp\E\/nope\.lua/, 'a missing RAILVIB_INIT file is an error');
+RVTest::write_file("$tmp/bad_init.lua", "error('init broke')\n");
+check(rv("$tmp/ok.lua", { env => { %$env, RAILVIB_INIT => "$tmp/bad_init.lua" } }), 1, qr/^\z/,
+      qr/^railvib: \Q$tmp\E\/bad_init\.lua:1: init broke\n/, 'an error in the init file stops a script (exit 1)');
+check(rv('-i', { stdin => "print('still here')\n", env => { %$env, RAILVIB_INIT => "$tmp/bad_init.lua" } }), 0,
+      qr/^railvib [^\n]*\n> still here\n/, qr/init broke/, 'but not the REPL');
+
+# ---- the Lua path ---------------------------------------------------------------
+my $first = 'print((package.path:match("^[^;]*")))';
+(my $tree = $prog) =~ s{/[^/]+/[^/]+$}{};        # build/railvib -> the tree
+if (-e "$tree/lua/railvib/init.lua") {
+    check(rv('-e', $first), 0, qr/^\Q$tree\E\/lua\/\?\.lua\n/, undef,
+          'run from the build tree, package.path starts with its lua/ folder');
+} else {
+    pass('(no lua/railvib/init.lua yet: build-tree path not checked)');
+}
+system('cp', '-r', "$RVTest::ROOT/lua", "$tmp/luacopy");
+check(rv('-e', $first, { env => { %$env, RAILVIB_LUADIR => "$tmp/luacopy" } }), 0, qr/^\Q$tmp\E\/luacopy\/\?\.lua\n/,
+      undef, 'RAILVIB_LUADIR overrides it');
+check(rv('-e', 'print(1)', { env => { %$env, RAILVIB_LUADIR => "$tmp/nowhere" } }), 1, qr/^\z/,
+      qr/^railvib: cannot load the railvib library: module 'railvib' not found:(?:.*\n)*\(RAILVIB_LUADIR names/,
+      'a library that cannot be found: a message naming RAILVIB_LUADIR, exit 1');
+SKIP: {
+    skip 'railvib is installed in /usr/local: the moved tree is not looked at', 1
+        if -e '/usr/local/share/railvib/lua/railvib/init.lua';
+    system('mkdir', '-p', "$tmp/prefix/bin", "$tmp/prefix/share/railvib");
+    system('cp', $prog, "$tmp/prefix/bin/railvib");
+    system('cp', '-r', "$RVTest::ROOT/lua", "$tmp/prefix/share/railvib/lua");
+    check(rv('-e', $first, { prog => "$tmp/prefix/bin/railvib" }), 0,
+          qr/^\Q$tmp\E\/prefix\/share\/railvib\/lua\/\?\.lua\n/, undef,
+          'an installed tree moved elsewhere finds PREFIX/share/railvib/lua beside its bin/');
+}
+check(rv('-e', 'print(package.path:find("?/init.lua", 1, true) ~= nil)'), 0, qr/^true\n/, undef,
+      'DIR/?/init.lua is in the path too');
+
+# ---- --params-doc ------------------------------------------------------------------
+check(rv('--params-doc', 'man'), 0, qr/\S/, qr/^\z/, '--params-doc man prints the table');
+check(rv('--params-doc=markdown'), 0, qr/\|/, qr/^\z/, '--params-doc=markdown prints a markdown table');
+
+# ---- SIGINT without a terminal ------------------------------------------------------
+for my $case (['a Lua loop', 'while true do end'],
+              ['a sweep', 'local v = vehicle(); v:sweep{speed = {1, 400, 0.01}, ktr = {10e6, 20e6, 1e6}}']) {
+    my ($what, $code) = @$case;
+    RVTest::write_file("$tmp/spin.lua", "io.stdout:write('ready\\n'); io.stdout:flush()\n$code\n");
+    my $d = RVTest::tmpdir();
+    my $pid = fork // die;
+    if ($pid == 0) {
+        %ENV = %$env;
+        open STDIN, '<', '/dev/null'; open STDOUT, '>', "$d/out"; open STDERR, '>', "$d/err";
+        exec RVTest::valgrind(), $prog, "$tmp/spin.lua" or POSIX::_exit(127);
+    }
+    my $limit = time + $RVTest::TIMEOUT * (RVTest::valgrind() ? 4 : 1);
+    sleep 0.02 until (RVTest::read_file("$d/out") // '') =~ /ready/ || time > $limit;
+    sleep 0.2;
+    kill 'INT', $pid;
+    my $st;
+    while (waitpid($pid, WNOHANG) == 0) {
+        if (time > $limit) { kill 'KILL', $pid; waitpid($pid, 0); last }
+        sleep 0.02;
+    }
+    $st = $?;
+    my $err = RVTest::read_file("$d/err") // '';
+    ok(WIFEXITED($st) && WEXITSTATUS($st) == 1 && $err =~ /interrupted!/,
+       "SIGINT stops $what in a script: \"interrupted!\", exit 1") or diag("wait status $st\n$err");
+}
+
+{   # started with SIGINT ignored (a background job): it stays ignored
+    RVTest::write_file("$tmp/spin.lua", "io.stdout:write('ready\\n'); io.stdout:flush()\nwhile true do end\n");
+    my $d = RVTest::tmpdir();
+    my $pid = fork // die;
+    if ($pid == 0) {
+        %ENV = %$env;
+        $SIG{INT} = 'IGNORE';
+        open STDIN, '<', '/dev/null'; open STDOUT, '>', "$d/out"; open STDERR, '>', "$d/err";
+        exec RVTest::valgrind(), $prog, "$tmp/spin.lua" or POSIX::_exit(127);
+    }
+    my $limit = time + $RVTest::TIMEOUT * (RVTest::valgrind() ? 4 : 1);
+    sleep 0.02 until (RVTest::read_file("$d/out") // '') =~ /ready/ || time > $limit;
+    kill 'INT', $pid;
+    sleep 0.3;
+    my $alive = waitpid($pid, WNOHANG) == 0;
+    kill 'KILL', $pid;
+    waitpid($pid, 0);
+    ok($alive, 'an ignored SIGINT stays ignored');
+}
+
+done_testing();

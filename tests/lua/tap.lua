@@ -1,0 +1,69 @@
+-- tests/lua/tap.lua -- a small TAP producer for the Lua-level tests.
+-- Lines are unnumbered ("ok - name"); tests/lua.t adds the plan.
+local T = {}
+
+T.quick = (os.getenv("RAILVIB_QUICK") or "") ~= "" and os.getenv("RAILVIB_QUICK") ~= "0"
+T.tmp = os.getenv("RAILVIB_TMP") or os.tmpname():match("^(.*)/") or "/tmp"
+T.failed = 0
+
+local function diag(s)
+  for line in (tostring(s) .. "\n"):gmatch("([^\n]*)\n") do io.write("#   ", line, "\n") end
+end
+T.diag = diag
+
+function T.ok(cond, name, why)
+  name = tostring(name):gsub("\n", " ")
+  io.write(cond and "ok - " or "not ok - ", name, "\n")
+  if not cond then
+    T.failed = T.failed + 1
+    if why then diag(why) end
+  end
+  return cond
+end
+
+function T.is(got, want, name)
+  return T.ok(got == want, name, string.format("got %s, want %s", tostring(got), tostring(want)))
+end
+
+-- |got - want| <= rel * |want| (or abs when want is 0)
+function T.close(got, want, rel, name)
+  local ok = type(got) == "number" and math.abs(got - want) <= rel * math.max(math.abs(want), 1e-300)
+  return T.ok(ok, name, string.format("got %.10g, want %.10g (rel %.3g)", tonumber(got) or 0 / 0,
+                                      want, type(got) == "number" and math.abs(got / want - 1) or 0 / 0))
+end
+
+function T.near(got, want, abs, name)
+  local ok = type(got) == "number" and math.abs(got - want) <= abs
+  return T.ok(ok, name, string.format("got %.10g, want %.10g (+- %g)", tonumber(got) or 0 / 0, want, abs))
+end
+
+-- f(...) must fail with a string message containing every given piece (plain text)
+function T.err(f, pieces, name)
+  local ok, msg = pcall(f)
+  if ok then return T.ok(false, name, "no error") end
+  if type(msg) ~= "string" then return T.ok(false, name, "error is a " .. type(msg)) end
+  if type(pieces) == "string" then pieces = {pieces} end
+  for _, p in ipairs(pieces) do
+    if not msg:find(p, 1, true) then
+      return T.ok(false, name, "message: " .. msg .. "\nlacks: " .. p)
+    end
+  end
+  return T.ok(true, name)
+end
+
+-- the value f returns, or a failing test
+function T.run(f, name)
+  local ok, v = pcall(f)
+  if not ok then T.ok(false, name, v) return nil end
+  return v
+end
+
+function T.readfile(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local s = f:read("a")
+  f:close()
+  return s
+end
+
+return T

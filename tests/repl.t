@@ -1,0 +1,289 @@
+#!/usr/bin/env perl
+# repl.t -- the REPL through a real terminal: a private tmux server types at
+# the prompt and reads the screen back (polling with a timeout, no fixed
+# sleeps).  HOME and the XDG folders point into a temporary directory.
+use strict;
+use warnings;
+use FindBin;
+use lib "$FindBin::Bin/repl";
+use RVTest;
+use Test::More;
+
+my $prog = RVTest::program();
+plan skip_all => "tmux is not installed (make deps installs it)" unless RVTest::have_tmux();
+BAIL_OUT("no program at $prog (build it first)") unless -x $prog;
+
+my $tmp = RVTest::tmpdir();
+my $env = RVTest::clean_env($tmp);
+my $home = $env->{HOME};
+my $histfile = "$home/.local/state/railvib/history";
+my $t = RVTest->new_tmux;
+RVTest::write_file("$tmp/completion_target.lua", "return 1\n");
+END { $t->kill_server if $t }
+
+# ok() on a screen match, showing the screen when it fails.
+sub see {
+    my ($re, $name, $timeout) = @_;
+    my $s = $t->wait_for($re, $timeout);
+    ok(defined $s, $name) or diag("screen was:\n" . ($t->{last} // ''));
+    return $s;
+}
+
+# A unique marker: print it and wait for it, so what follows is fresh.
+my $mark = 0;
+sub sync {
+    my $m = "sync" . ++$mark;
+    $t->line("print('$m' .. '!')");
+    $t->wait_for(qr/^\Q$m\E!$/m);
+    return $m;
+}
+
+# ---- start, banner, auto-print, continuation ---------------------------
+$t->start($env);
+see(qr/^railvib \d+\.\d+\S* \(Lua 5\.4[^)]*\).*\n>$/m, 'banner of one line, then the prompt');
+$t->line('1+1');
+see(qr/^> 1\+1\n2\n>$/m, 'an expression prints its value');
+$t->line('"a".."b", 3');
+see(qr/^"?ab"?\s+3$/m, 'several values print on one line');
+$t->line('for i=1,2 do');
+see(qr/^> for i=1,2 do\n>>$/m, 'an incomplete statement gets the continuation prompt');
+$t->line('print(i*10) end');
+see(qr/^>> print\(i\*10\) end\n10\n20\n>$/m, 'the continued statement runs');
+$t->line('error("oops")');
+see(qr/^stdin:1: oops\nstack traceback:\n(?:.*\n)*?>$/m, 'an error prints its message and a traceback');
+$t->line('x = 42');
+$t->line('x');
+see(qr/^> x\n42\n>$/m, 'the REPL goes on after an error');
+
+# ---- completion ---------------------------------------------------------
+my $m = sync();
+$t->line('v = vehicle()');
+$t->type('v.kt');
+$t->press('Tab');
+see(qr/^> v\.ktr$/m, 'v.kt<Tab> completes a parameter name to v.ktr');
+$t->press('Enter');
+see(qr/^> v\.ktr\n\S.*\n>$/m, 'and the completed line runs');
+$t->type('v.case = "un');
+$t->press('Tab');
+see(qr/^> v\.case = "undamped"$/m, 'v.case = "un<Tab> completes the case value and closes the quote');
+$t->press('Enter');
+$t->line('v.case');
+see(qr/^> v\.case\n"?undamped"?\n>$/m, 'the completed value was set');
+$t->type('v:nmv{at = "mi');
+$t->press('Tab');
+see(qr/^> v:nmv\{at = "middle"$/m, 'v:nmv{at = "mi<Tab> completes a point name');
+$t->press('C-u');
+$t->type('railv');
+$t->press('Tab');
+see(qr/^> railvib$/m, 'a global name completes');
+$t->type('.enu');
+$t->press('Tab');
+see(qr/^> railvib\.enums$/m, 'a field completes after "."');
+$t->type('.ca');
+$t->press('Tab');
+see(qr/^> railvib\.enums\.case$/m, 'along a chain of tables');
+$t->press('C-u');
+$t->type('string.form');
+$t->press('Tab');
+see(qr/^> string\.format$/m, 'library functions complete (string.form -> string.format)');
+$t->press('C-u');
+$t->type('("x"):upp');
+$t->press('Tab');
+see(qr/^> \("x"\):upp$/m, 'no completion after a call or a parenthesis (nothing evaluated)');
+$t->press('C-u');
+$t->line('s = "abc"');
+$t->type('s:upp');
+$t->press('Tab');
+see(qr/^> s:upper$/m, 'methods after ":" come from the metatable\'s __index (strings)');
+$t->press('C-u');
+$t->type('v:sw');
+$t->press('Tab');
+see(qr/^> v:sweep$/m, 'a vehicle method completes after ":"');
+$t->press('C-u');
+$t->type('help "swe');
+$t->press('Tab');
+see(qr/^> help "sweep"$/m, 'help topics complete inside help "');
+$t->press('C-u');
+$t->type("dofile('$tmp/compl");
+$t->press('Tab');
+see(qr/^> dofile\('\Q$tmp\E\/completion_target\.lua'$/m, 'file names complete in other strings');
+$t->press('C-u');
+$t->type('v:');
+$t->press('Tab', 'Tab');
+my $list = $t->wait_for(qr/^> v:\n(?:.*\n)*?> v:$/m);
+my ($menu) = ($list // '') =~ /^> v:\n((?:.*\n)*?)> v:$/m;
+ok(defined $menu && $menu =~ /\bsweep\b/ && $menu =~ /\bmodes\b/ && $menu !~ /\bktr\b/,
+   'v:<Tab><Tab> lists the methods, not the parameters') or diag($t->{last} // $list);
+$t->press('C-u');
+$t->type('vehicle{kt');
+$t->press('Tab');
+see(qr/^> vehicle\{ktr$/m, 'parameter names complete inside vehicle{');
+$t->press('C-u');
+$t->type('v:rms{spe');
+$t->press('Tab');
+see(qr/^> v:rms\{speed$/m, 'option names complete inside v:rms{');
+$t->press('C-u');
+
+# hostile tables: numeric keys, cycles, __index and __pairs that raise,
+# a __complete that raises or returns junk
+$t->line('h = setmetatable({[1] = 1, [2.5] = 2, [true] = 3, zeta1 = 1, zeta2 = 2}, '
+       . '{__index = function() error("no index") end, __pairs = function() error("no pairs") end})');
+$t->line('h.self = h; c = {}; c.c = c; setmetatable(c, {__index = c})');
+$t->line('u = setmetatable({}, {__complete = function() error("bad") end, __index = function() error("x") end})');
+$t->line('w = setmetatable({}, {__complete = function() return {1, {}, "wname", nil, "wother"} end})');
+$m = sync();
+$t->type('h.se');
+$t->press('Tab');
+see(qr/^> h\.self$/m, 'completion in a table with numeric keys, a raising __index and __pairs');
+$t->type('.self.ze');
+$t->press('Tab');
+see(qr/^> h\.self\.self\.zeta$/m, 'and through a cycle');
+$t->press('C-u');
+$t->type('c.c.c.c.c.c.c.c.c.c.c.c.c.c');
+$t->press('Tab');
+see(qr/^> c(?:\.c){13}$/m, 'a table whose __index is itself does not loop');
+$t->press('C-u');
+$t->type('u.');
+$t->press('Tab', 'Tab');
+see(qr/^> u\.$/m, 'a raising __complete offers nothing ...');
+$t->press('C-u');
+$t->type('w.wn');
+$t->press('Tab');
+see(qr/^> w\.wname$/m, '... a list with junk in it offers its strings');
+$t->press('C-u');
+$t->line('print("still" .. " alive")');
+see(qr/^still alive$/m, 'the REPL works after completing in hostile tables');
+
+# ---- Ctrl-C --------------------------------------------------------------
+$m = sync();
+$t->type('print("never" .. "run")');
+$t->press('C-c');
+see(qr/^> print\("never" \.\. "run"\)\^C\n>$/m, 'Ctrl-C at the prompt drops the line and stays');
+$t->line('for i = 1, 3 do');
+see(qr/^>>$/m, 'a continuation prompt ...');
+$t->press('C-c');
+see(qr/^>> \^C\n>$/m, '... Ctrl-C there drops the whole statement');
+$t->line('print(6*7)');
+see(qr/^42\n>$/m, 'and the next line runs normally');
+unlike($t->screen, qr/^neverrun$/m, 'the dropped line never ran');
+
+$t->line('print("loop" .. "ing") while true do end');
+see(qr/^looping$/m, 'a Lua infinite loop runs');
+$t->press('C-c');
+see(qr/interrupted!(?:.*\n)*?>$/m, 'Ctrl-C interrupts a Lua loop with a message');
+$t->line('print("after" .. " loop")');
+see(qr/^after loop\n>$/m, 'the prompt works after the interrupted loop');
+
+$t->line('print("sweep" .. "ing") t = v:sweep{speed = {1, 400, 0.01}, ktr = {10e6, 20e6, 1e6}}');
+see(qr/^sweeping$/m, 'a long sweep starts');
+select(undef, undef, undef, 0.3);   # let it get into its C loop: the point of the test
+$t->press('C-c');
+see(qr/interrupted!(?:.*\n)*?>$/m, 'Ctrl-C interrupts a running sweep with a message', 10);
+$t->line('print(t == nil, 2^10)');
+see(qr/^true\s+1024(?:\.0)?\n>$/m, 'the prompt works after the interrupted sweep, and nothing was assigned');
+
+# ---- history, Ctrl-D ------------------------------------------------------
+$t->line('hist_a = 1');
+$t->line('hist_a = 1');
+$t->line('hist_b = 2');
+$m = sync();
+my $h = RVTest::read_file($histfile);
+ok(defined $h, "the history file is created with its folders ($histfile)");
+$h //= '';
+like($h, qr/^1\+1\n"a"\.\."b", 3\nfor i=1,2 do\nprint\(i\*10\) end\n/m, 'lines are written to it as they are entered');
+like($h, qr/^hist_a = 1\nhist_b = 2\n/m, 'with no consecutive duplicates');
+unlike($h, qr/never/, 'a line dropped by Ctrl-C is not in it');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'Ctrl-D exits with status 0');
+
+$t->start($env);
+see(qr/^>$/m, 'a new session starts');
+$t->press('Up');
+see(qr/^> \Qprint('$m' .. '!')\E$/m, 'Up recalls the last line of the previous session');
+$t->press('Up', 'Up');
+see(qr/^> hist_a = 1$/m, 'and earlier ones, duplicates folded');
+$t->press('C-u');
+$t->line('print("bye") os.exit(3)');
+see(qr/^bye\n\[exit 3\]$/m, 'os.exit in the REPL exits with its status');
+like(RVTest::read_file($histfile) // '', qr/^print\("bye"\) os\.exit\(3\)$/m,
+     'the line that called os.exit is in the history');
+
+my $h2 = "$tmp/elsewhere/deep/hist";
+$t->start({ %$env, RAILVIB_HISTORY =>$h2 });
+see(qr/^>$/m, 'RAILVIB_HISTORY session starts');
+$t->line('print("other" .. " file")');
+see(qr/^other file$/m, 'runs a line');
+like(RVTest::read_file($h2) // '', qr/^print\("other" \.\. " file"\)$/m,
+     'RAILVIB_HISTORY names the history file (folders created)');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
+
+$t->start({ %$env, XDG_STATE_HOME => "$tmp/state" });
+see(qr/^>$/m, 'an XDG_STATE_HOME session starts');
+$t->line('print("xdg" .. " state")');
+see(qr/^xdg state$/m, 'runs a line');
+like(RVTest::read_file("$tmp/state/railvib/history") // '', qr/^print\("xdg" \.\. " state"\)$/m,
+     'the history goes to $XDG_STATE_HOME/railvib/history');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
+
+my $big = join '', map { "line$_ = $_\n" } 1 .. 1200;
+RVTest::write_file("$tmp/bighist", $big);
+$t->start({ %$env, RAILVIB_HISTORY => "$tmp/bighist" });
+see(qr/^>$/m, 'a session with a long history file starts');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
+my @lines = split /\n/, RVTest::read_file("$tmp/bighist") // '';
+ok(@lines <= 1000 && @lines >= 900 && $lines[-1] eq 'line1200 = 1200',
+   'the history file is kept to at most 1000 lines, the newest ones (' . scalar(@lines) . ')');
+
+# ---- Ctrl-Z and fg: the terminal mode comes back ------------------------
+SKIP: {
+    skip 'no bash for job control', 4 unless $t->start_shell({ %$env, RAILVIB_HISTORY => '' });
+    $t->wait_for(qr/^sh\$$/m);
+    $t->line(RVTest::shquote($prog));
+    see(qr/^>$/m, 'started from an interactive shell');
+    $t->press('C-z');
+    see(qr/Stopped.*\n(?:.*\n)*?sh\$$/m, 'Ctrl-Z at the prompt stops it');
+    $t->line('fg');
+    $t->type('vehicle{kt');
+    $t->press('Tab');
+    see(qr/^> vehicle\{ktr$/m, 'after fg the line is edited again (Tab completes)');
+    $t->press('C-u');
+    $t->line('3+4');
+    see(qr/^> 3\+4\n7\n>$/m, 'and lines run, echoed once');
+    $t->press('C-d');
+}
+
+# ---- init file, -i ---------------------------------------------------------
+RVTest::write_file("$home/.config/railvib/init.lua", "greeting = 'hello from init'\n");
+$t->start($env);
+$t->line('greeting');
+see(qr/^"?hello from init"?$/m, 'the init file in ~/.config/railvib runs at start');
+$t->press('C-d');
+RVTest::write_file("$tmp/xdg/railvib/init.lua", "error('broken init')\n");
+$t->start({ %$env, XDG_CONFIG_HOME => "$tmp/xdg" });
+see(qr/broken init(?:.*\n)*?>$/m, 'an error in the init file ($XDG_CONFIG_HOME) is reported ...');
+$t->line('print(1 + 2)');
+see(qr/^3\n>$/m, '... and the REPL starts anyway');
+$t->press('C-d');
+
+RVTest::write_file("$tmp/script.lua", "from_script = 'set by ' .. arg[0]:match('[^/]*\$')\nprint('script ran')\n");
+$t->start($env, '-i', "$tmp/script.lua");
+see(qr/^script ran\n(?:.*\n)*?>$/m, '-i runs the script, then the REPL');
+$t->line('from_script');
+see(qr/^"?set by script\.lua"?$/m, 'with the script\'s globals');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'exit 0');
+
+$t->start($env, "$tmp/script.lua");
+see(qr/^script ran\n\[exit 0\]$/m, 'without -i a script on a terminal runs and exits');
+RVTest::write_file("$tmp/bad.lua", "local x = 1\nerror('bad script')\n");
+$t->start($env, "$tmp/bad.lua");
+see(qr/^railvib: \S*bad\.lua:2: bad script\nstack traceback:\n(?:.*\n)*?\[exit 1\]$/m,
+    'a script error: file:line: message, a traceback, exit 1');
+$t->start($env, '-x');
+see(qr/^railvib: unrecognized option '-x'\nusage: railvib .*\n(?:.*\n)*?\[exit 2\]$/m, 'a usage error exits 2');
+
+$t->stop;
+done_testing();
