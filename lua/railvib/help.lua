@@ -231,6 +231,12 @@ railvib.comfort(nmv)  ->  "very comfortable" (< 1), "comfortable" (1-2),
 
 Example:
   railvib.comfort(v:nmv{speed = 200})]], "library")
+add("sleep", "wait, interruptibly", [[
+railvib.sleep(seconds)  waits 0..3600 s; Ctrl-C ends it with "interrupted!".
+Animations use it between frames.
+
+Example:
+  for i = 1, 3 do print(i) railvib.sleep(0.5) end]], "library")
 add("paramdoc", "the parameter table as text", [[
 railvib.paramdoc("markdown" | "man" | "text")  ->  string, generated from the
 core's table (the same as `railvib --params-doc FORMAT`).
@@ -241,7 +247,8 @@ add("railvib", "the library table", [[
 railvib.version, railvib.paramnames, railvib.enums (the strings options take),
 railvib.limits, railvib.vehicle_methods (add your own methods), railvib.ha/hb/
 hab, railvib.track_psd, railvib.comfort, railvib.paraminfo(), railvib.paramdoc,
-railvib.pretty (format, columns), railvib.repl_print, railvib.addhelp.
+railvib.pretty (format, columns), railvib.repl_print, railvib.addhelp,
+railvib.sleep.
 
 Example:
   function railvib.vehicle_methods.bending(v) return v.fc end
@@ -319,8 +326,9 @@ function M.add(name, text, value)
   if type(name) ~= "string" or type(text) ~= "string" then
     error("addhelp: expected a topic name and its text (strings)", 2)
   end
-  local summary = text:match("^[^\n]*")
-  add(name, summary, text, "more")
+  -- the first line is the summary, shown once above the rest
+  local summary, rest = text:match("^([^\n]*)\n?(.*)$")
+  add(name, summary, rest, "more")
   if value ~= nil then byvalue[value] = name end
 end
 

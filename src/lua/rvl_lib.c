@@ -4,6 +4,7 @@
 */
 #include <math.h>
 #include <string.h>
+#include <time.h>
 #include <lua.h>
 #include <lauxlib.h>
 #include "rvl.h"
@@ -70,6 +71,24 @@ static int l_interrupted(lua_State *L) {
   return 0;
 }
 
+/* railvib.sleep(s): wait, in slices short enough that Ctrl-C is prompt;
+** for animations, which would otherwise start a process per frame. */
+static int l_sleep(lua_State *L) {
+  double s = luaL_checknumber(L, 1), left;
+  if (!(s >= 0 && s <= 3600))
+    return luaL_error(L, "sleep: expected seconds in [0, 3600], got %s", rvl_describe(L, 1));
+  for (left = s; left > 0; left -= 0.02) {
+    double d = left < 0.02 ? left : 0.02;
+    struct timespec ts;
+    ts.tv_sec = 0;
+    ts.tv_nsec = (long)(d * 1e9);
+    rvl_checkinterrupt(L);
+    nanosleep(&ts, NULL);         /* a signal only ends the slice early */
+  }
+  rvl_checkinterrupt(L);
+  return 0;
+}
+
 static void setlist(lua_State *L, const char *field, const char *const *s) {
   lua_newtable(L);
   for (int i = 0; s[i]; i++) {
@@ -84,7 +103,7 @@ static int luaopen_core(lua_State *L) {
     {"vehicle", rvl_vehicle_new}, {"ha", rvl_filter_ha}, {"hb", rvl_filter_hb},
     {"hab", rvl_filter_hab}, {"track_psd", rvl_track_psd}, {"comfort", rvl_comfort}, {"shape", rvl_shape},
     {"paraminfo", l_paraminfo}, {"_settypes", l_settypes}, {"_writefile", l_writefile},
-    {"_interrupted", l_interrupted}, {NULL, NULL}
+    {"_interrupted", l_interrupted}, {"sleep", l_sleep}, {NULL, NULL}
   };
   static const char *const cases[] = {"none", "damped", "undamped", NULL};
   static const char *const ats[] = {"middle", "bogie1", "bogie2", NULL};

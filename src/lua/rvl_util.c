@@ -173,13 +173,13 @@ void rvl_checkinterrupt(lua_State *L) {
 
 void rvl_settype(lua_State *L, int idx, const char *kind) {
   idx = lua_absindex(L, idx);
-  if (lua_getfield(L, LUA_REGISTRYINDEX, TYPES) == LUA_TTABLE &&
-      lua_getfield(L, -1, kind) == LUA_TTABLE) {
-    lua_setmetatable(L, idx);
-    lua_pop(L, 1);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, TYPES) != LUA_TTABLE) {
+    lua_pop(L, 1);                      /* no registry of types yet */
     return;
   }
-  lua_pop(L, lua_istable(L, -1) ? 2 : 1);
+  if (lua_getfield(L, -1, kind) == LUA_TTABLE) lua_setmetatable(L, idx);
+  else lua_pop(L, 1);                   /* no metatable for this kind */
+  lua_pop(L, 1);                        /* the types table */
 }
 
 void rvl_writefile(lua_State *L, const char *fn, const char *path,

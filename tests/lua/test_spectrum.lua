@@ -177,3 +177,24 @@ T.err(function() return railvib.comfort(-1) end, "comfort: expected an NMV value
 T.err(function() return railvib.shape(v, 99) end, "shape: expected a position x in [0, 26.4] m, got 99",
       "shape outside")
 T.err(function() return railvib.shape(1, 1) end, "shape: expected a vehicle", "shape(1, 1)")
+
+-- a result kind without a registered metatable is still returned as a list
+do
+  local saved = railvib.types.peaks
+  railvib.types.peaks = nil
+  local pk = s:peaks()
+  railvib.types.peaks = saved
+  T.ok(type(pk) == "table" and #pk > 0 and pk[1].f ~= nil, "peaks without a registered type")
+  T.ok(getmetatable(s:peaks()) ~= nil, "peaks with their type again")
+end
+
+-- railvib.sleep: short, interruptible waits for animations
+do
+  local t0 = os.time()
+  railvib.sleep(0.05)
+  railvib.sleep(0)
+  T.ok(os.time() - t0 <= 1, "sleep(0.05) returns")
+  T.err(function() railvib.sleep(-1) end, "sleep: expected seconds in [0, 3600], got -1", "sleep(-1)")
+  T.err(function() railvib.sleep(0 / 0) end, "sleep: expected seconds in [0, 3600]", "sleep(nan)")
+  T.err(function() railvib.sleep(1e9) end, "sleep: expected seconds in [0, 3600]", "sleep(huge)")
+end

@@ -1,0 +1,213 @@
+--[[
+railvib.animate -- a mode shape moving in the terminal.
+
+  v:animate(k [, opts])    (with print = false: -> frames drawn, the last frame)
+    mode k of v:modes() (1 = lowest); the carbody beam
+    w(x) = zc + (lc/2 - x) thc + X(x) Tc along its length and the two bogies as
+    bars, moving as Re(shape e^{it}).  Ctrl-C stops it.
+  opts: frames (default: until Ctrl-C on a terminal, else 1), fps (default 20),
+        width, height (default: the terminal), print = false (draw nothing,
+        return the number of frames and the last one, for tests).
+Adds the method to railvib.vehicle_methods when loaded (init.lua requires it).
+]]
+
+local M = {}
+
+local plot = require("railvib.plot")
+local C = plot._canvas
+
+local BETAL = 4.730040744862704   -- first root of cos(b) cosh(b) = 1
+
+-- The bending shape X(x) of MODEL.md section 2 for a carbody of length lc
+-- (beta and gamma as the core has them, when given).
+function M.shape_X(lc, b, g)
+  b = b or BETAL / lc
+  g = g or (math.sin(BETAL) - math.sinh(BETAL)) / (math.cos(BETAL) - math.cosh(BETAL))
+  return function(x)
+    return math.sin(b * x) + math.sinh(b * x) - g * (math.cos(b * x) + math.cosh(b * x))
+  end
+end
+
+local function param(v, name)
+  local ok, val = pcall(function() return v[name] end)
+  if ok and type(val) == "number" then return val end
+  error("animate: the vehicle has no parameter " .. name, 0)
+end
+
+-- The shape as complex numbers per coordinate: {re, im} (im 0 when the
+-- binding gives only the real parts).
+local coords = {"zc", "thc", "Tc", "zb1", "thb1", "zb2", "thb2"}
+local function complex_shape(m)
+  local s, im = m.shape, m.shape_im
+  if type(s) ~= "table" then error("animate: the mode has no shape", 0) end
+  local out = {}
+  for _, c in ipairs(coords) do
+    local re = s[c]
+    if type(re) ~= "number" then error("animate: the mode shape has no " .. c, 0) end
+    out[c] = {re, type(im) == "table" and type(im[c]) == "number" and im[c] or 0}
+  end
+  return out
+end
+
+-- One frame at phase t: the picture as a list of lines.
+local function frame(geo, sh, t, W, H, title)
+  local ct, st = math.cos(t), math.sin(t)
+  local q = {}
+  for c, z in pairs(sh) do q[c] = z[1] * ct - z[2] * st end  -- Re(z e^{it})
+  local c = C.new(W, H - 2)
+  local dw, dh = c.dw, c.dh
+  -- horizontal: the carbody fills the width; vertical: rest lines for body and bogies
+  local function px(x) return (x / geo.lc) * (dw - 1) end
+  local body0, bogie0 = dh * 0.36, dh * 0.74
+  local amp = geo.amp * dh * 0.15
+  local function py(base, z) return base - z * amp end
+  -- carbody beam
+  local prev
+  for i = 0, 160 do
+    local x = geo.lc * i / 160
+    local w = q.zc + (geo.lc / 2 - x) * q.thc + geo.X(x) * q.Tc
+    local p = {px(x), py(body0, w)}
+    if prev then
+      C.segment(c, prev[1], prev[2], p[1], p[2], 34)
+      C.segment(c, prev[1], prev[2] - 1, p[1], p[2] - 1, 34)
+    end
+    prev = p
+  end
+  -- bogies: a bar 2ab long at lc1, lc2; a point at x moves zb + (xb - x) thb
+  for i, xb in ipairs({geo.lc1, geo.lc2}) do
+    local zb, thb = q["zb" .. i], q["thb" .. i]
+    local x0, x1 = xb - geo.ab, xb + geo.ab
+    local y0, y1 = py(bogie0, zb + (xb - x0) * thb), py(bogie0, zb + (xb - x1) * thb)
+    C.segment(c, px(x0), y0, px(x1), y1, 31)
+    C.segment(c, px(x0), y0 + 1, px(x1), y1 + 1, 31)
+    -- the secondary suspension between the bogie and the carbody
+    local wb = q.zc + (geo.lc / 2 - xb) * q.thc + geo.X(xb) * q.Tc
+    local top, bot = py(body0, wb) + 2, py(bogie0, zb) - 1
+    for y = math.floor(top), math.floor(bot), 2 do C.setdot(c, math.floor(px(xb) + 0.5), y, 32) end
+    -- wheels on the rail
+    for _, xw in ipairs({x0, x1}) do
+      C.text(c, math.floor(((dh - 5) / 4)) + 1, math.floor(px(xw) / 2) + 1, "o", nil, true)
+    end
+  end
+  local lines = {plot.width(title) <= W and title or title:sub(1, W)}
+  for r = 1, c.rows - 1 do lines[#lines + 1] = (C.row(c, r, geo.color):gsub("%s+$", "")) end
+  lines[#lines + 1] = string.rep("═", W)
+  lines[#lines + 1] = geo.footer
+  return lines
+end
+
+function M.animate(v, k, opts)
+  opts = opts or {}
+  if type(opts) ~= "table" then
+    error("animate: options: expected a table, got " .. type(opts), 0)
+  end
+  local okv, modesfn = pcall(function() return v.modes end)
+  if not okv or type(modesfn) ~= "function" then
+    error("animate: expected a vehicle as self (call it as v:animate(k), with a colon), got "
+      .. type(v), 0)
+  end
+  local modes = v:modes()
+  if math.type(k) ~= "integer" or k < 1 or k > #modes then
+    error(string.format("animate: mode: expected an integer in [1, %d], got %s", #modes,
+      tostring(k)), 0)
+  end
+  local m = modes[k]
+  local sh = complex_shape(m)
+  local lc, ac, ab = param(v, "lc"), param(v, "ac"), param(v, "ab")
+  local geo = {lc = lc, ab = ab, lc1 = lc / 2 - ac, lc2 = lc / 2 + ac}
+  local okb, beta = pcall(function() return v.beta end)
+  local okg, gamma = pcall(function() return v.gamma end)
+  geo.X = M.shape_X(lc, okb and type(beta) == "number" and beta or nil,
+                    okg and type(gamma) == "number" and gamma or nil)
+  -- scale: the largest displacement of any drawn point over a cycle is 1
+  local big = 0
+  for i = 0, 40 do
+    local x = lc * i / 40
+    local w = {sh.zc[1] + (lc / 2 - x) * sh.thc[1] + geo.X(x) * sh.Tc[1],
+               sh.zc[2] + (lc / 2 - x) * sh.thc[2] + geo.X(x) * sh.Tc[2]}
+    big = math.max(big, math.sqrt(w[1] ^ 2 + w[2] ^ 2))
+  end
+  for j = 1, 2 do
+    for _, s in ipairs({-1, 1}) do
+      local zb, th = sh["zb" .. j], sh["thb" .. j]
+      local re, im = zb[1] + s * ab * th[1], zb[2] + s * ab * th[2]
+      big = math.max(big, math.sqrt(re * re + im * im))
+    end
+  end
+  geo.amp = big > 0 and 1 / big or 0
+
+  local tty = os.execute("test -t 1") == true and (os.getenv("TERM") or "dumb") ~= "dumb"
+  local cols, lines = plot.term_size()
+  local W = opts.width or math.min(cols, 100)
+  local H = opts.height or math.min(math.max(lines - 1, 10), 16)
+  if math.type(W) ~= "integer" or W < 30 or W > 1000 then
+    error("animate: option 'width': expected an integer in [30, 1000], got " .. tostring(W), 0)
+  end
+  if math.type(H) ~= "integer" or H < 8 or H > 500 then
+    error("animate: option 'height': expected an integer in [8, 500], got " .. tostring(H), 0)
+  end
+  local frames = opts.frames or ((tty and opts.print ~= false) and math.huge or 1)
+  local fps = opts.fps or 20
+  if type(frames) ~= "number" or not (frames >= 1) then
+    error("animate: option 'frames': expected a number >= 1, got " .. tostring(frames), 0)
+  end
+  if type(fps) ~= "number" or not (fps > 0 and fps <= 1000) then
+    error("animate: option 'fps': expected a number in (0, 1000], got " .. tostring(fps), 0)
+  end
+  local show = opts.print ~= false
+  geo.color = show and tty and os.getenv("NO_COLOR") == nil
+  local title = string.format("mode %d: %s   f = %.3f Hz   ζ = %.3f", k, tostring(m.name), m.f, m.zeta)
+  geo.footer = (frames == math.huge) and "Ctrl-C to stop   (displacements exaggerated)"
+    or "(displacements exaggerated)"
+  local period = math.max(8, math.floor(fps * 1.5 + 0.5))   -- one cycle in 1.5 s
+
+  local sleep = (railvib and type(railvib.sleep) == "function") and railvib.sleep
+    or function(s)
+      local ok, how, code = os.execute(string.format("sleep %.3f", s))
+      if not ok and how == "signal" and code == 2 then error("interrupted!", 0) end
+    end
+  local drawn, last = 0, nil
+  local moved = false
+  local ok, err = pcall(function()
+    if show and tty then io.write("\27[?25l") end
+    while drawn < frames do
+      local lines_ = frame(geo, sh, 2 * math.pi * (drawn % period) / period, W, H, title)
+      last = table.concat(lines_, "\n") .. "\n"
+      if show then
+        if moved and tty then io.write(string.format("\27[%dA\r", #lines_)) end
+        -- on a terminal, clear what the previous frame left right of each line
+        io.write(tty and (table.concat(lines_, "\27[K\n") .. "\27[K\n") or last)
+        io.flush()
+        moved = true
+      end
+      drawn = drawn + 1
+      if drawn < frames then sleep(1 / fps) end
+    end
+  end)
+  if show and tty then io.write("\27[?25h") io.flush() end
+  -- a Ctrl-C that arrived between frames may still be pending: it was for us
+  local core = package.loaded["railvib.core"]
+  if not ok and type(core) == "table" and type(core._interrupted) == "function" then
+    pcall(core._interrupted)
+  end
+  if not ok and not tostring(err):find("interrupted!", 1, true) then error(err, 0) end
+  if show then return end      -- at the prompt: nothing more to print
+  return drawn, last
+end
+
+-- Install the method on vehicle objects, with its help topic.
+if type(railvib) == "table" and type(railvib.vehicle_methods) == "table" then
+  railvib.vehicle_methods.animate = M.animate
+end
+if type(railvib) == "table" and type(railvib.addhelp) == "function" then
+  railvib.addhelp("animate", [[a mode shape moving in the terminal
+v:animate(k)        mode k of v:modes() (1 = lowest): the carbody beam and the
+                    two bogies moving, displacements exaggerated; Ctrl-C stops it
+v:animate(k, {frames = 40, fps = 20, width = 80, height = 16})
+Example:
+  v = vehicle()
+  v:modes()           -- find the bending mode's number
+  v:animate(5)]], M.animate)
+end
+
+return M

@@ -1,0 +1,79 @@
+-- scripts/fig06_07.lua -- Figures 6 and 7 of the paper: the PSD of the carbody
+-- acceleration at 200 km/h, (a) in the middle of the carbody, (b) above bogie 1.
+--   Figure 6: without a rod, and with a damped rod of ktr = 10, 15, 20 MN/m;
+--   Figure 7: ktr = 20 MN/m, rod with and without damping (ctr = 25 kN·s/m, 0).
+-- The peaks of every spectrum are listed with the mode they belong to.
+--
+--   railvib scripts/fig06_07.lua [--csv DIR] [--plot DIR] [--quick]
+local study = require("railvib.study")
+local o = study.args(arg, "fig06_07", "Figures 6 and 7: PSD at 200 km/h")
+
+local speed = 200
+local fig6 = {
+  {"none", vehicle{case = "none"}},
+  {"ktr10", vehicle{ktr = 10e6}},
+  {"ktr15", vehicle{ktr = 15e6}},
+  {"ktr20", vehicle{ktr = 20e6}},
+}
+local fig7 = {
+  {"damped", vehicle{ktr = 20e6}},
+  {"undamped", vehicle{ktr = 20e6, case = "undamped"}},
+}
+
+-- The peaks that stand out (above 1/1000 of the highest), below 20 Hz.
+local function peak_rows(name, s, rows)
+  local top, list = 0, s:peaks()
+  for i = 1, #list do top = math.max(top, list[i].psd) end
+  for i = 1, #list do
+    local p = list[i]
+    if p.f <= 20 and p.psd >= 1e-3 * top then
+      rows[#rows + 1] = {name, study.f(p.f, 2), study.e(p.psd), p.mode or "",
+                         p.mode_f and study.f(p.mode_f, 3) or ""}
+    end
+  end
+end
+
+local function figure(number, list)
+  for _, point in ipairs({{"a", "middle"}, {"b", "bogie1"}}) do
+    local letter, at = point[1], point[2]
+    local spectra, rows = {}, {}
+    for _, c in ipairs(list) do
+      local s = c[2]:psd{speed = speed, at = at}
+      spectra[#spectra + 1] = s
+      peak_rows(c[1], s, rows)
+      if o.csv then s:csv(o.csv .. string.format("/fig%02d%s_%s.csv", number, letter, c[1])) end
+    end
+    study.section(string.format("Figure %d%s -- PSD peaks at %d km/h, %s", number, letter,
+      speed, study.points[at]))
+    study.table{head = {"spectrum", "f [Hz]", "PSD [(m/s²)²·s/rad]", "nearest mode", "its f [Hz]"},
+                rows = rows}
+    study.figure(o, string.format("fig%02d%s", number, letter), spectra, {xlim = {0, 20}})
+  end
+end
+
+figure(6, fig6)
+
+-- The increases the paper's text quotes (MODEL.md section 9).
+local function gc(v, at, f) return study.gc(v, speed, at, f) end
+study.section("Figure 6 -- increase of the PSD due to the rod, middle of the carbody")
+local rows = {}
+local paper8 = {43.34, 115.29, 154.95}
+for i = 2, 4 do
+  local inc = study.pct(gc(fig6[i][2], "middle", 8), gc(fig6[1][2], "middle", 8))
+  rows[#rows + 1] = {"at 8 Hz, " .. fig6[i][1] .. " vs none", paper8[i - 1], study.f(inc, 2)}
+end
+rows[#rows + 1] = {"at 9.63 Hz, ktr20 vs ktr10", "~400",
+  study.f(study.pct(gc(fig6[4][2], "middle", 9.63), gc(fig6[2][2], "middle", 9.63)), 2)}
+study.table{head = {"PSD increase", "paper [%]", "railvib [%]"}, rows = rows}
+study.csv(o, "fig06_increase", {"what", "paper_pct", "railvib_pct"}, rows)
+
+figure(7, fig7)
+
+study.section("Figure 7 -- increase of the PSD without rod damping (ktr = 20 MN/m)")
+rows = {}
+for _, r in ipairs({{"middle", 8, 3.3}, {"middle", 9.63, 11.8}, {"bogie1", 1.89, 4.7}}) do
+  local inc = study.pct(gc(fig7[2][2], r[1], r[2]), gc(fig7[1][2], r[1], r[2]))
+  rows[#rows + 1] = {string.format("%s at %g Hz", r[1], r[2]), r[3], study.f(inc, 2)}
+end
+study.table{head = {"undamped vs damped", "paper [%]", "railvib [%]"}, rows = rows}
+study.csv(o, "fig07_increase", {"what", "paper_pct", "railvib_pct"}, rows)

@@ -1,0 +1,84 @@
+-- scripts/fig08.lua -- Figure 8 of the paper: how much the PSD of the carbody
+-- acceleration grows at 200 km/h when the traction rod has no damping, against a
+-- rod with ctr = 25 and 50 kN·s/m, for ktr = 10 ... 20 MN/m:
+--   (a) middle of the carbody at 8 Hz (carbody bending),
+--   (b) middle of the carbody at 9.63 Hz (bogie pitch),
+--   (c) above bogie 1 at the carbody-pitch peak (it moves with ktr: each spectrum's own).
+--
+--   railvib scripts/fig08.lua [--csv DIR] [--plot DIR] [--quick]
+local study = require("railvib.study")
+local o = study.args(arg, "fig08", "Figure 8: PSD increase without rod damping")
+
+local speed = 200
+local _, kgrid = study.grid(o)
+local ktrs = study.values(kgrid)
+local ctrs = {25e3, 50e3}
+
+-- The highest point of the carbody-pitch peak above bogie 1.
+local function pitch_peak(v)
+  local s = v:psd{speed = speed, at = "bogie1", band = {1, 3}, df = 0.005}
+  local p = study.peak(s, "carbody pitch", 1.8)
+  return p.psd, p.f
+end
+
+local rows, csv = {}, {}
+local curves = {a = {}, b = {}, c = {}}
+for _, ctr in ipairs(ctrs) do
+  for _, key in ipairs({"a", "b", "c"}) do
+    curves[key][#curves[key] + 1] = {x = {}, y = {}, label = string.format("ctr = %g kN·s/m", ctr / 1e3)}
+  end
+end
+for i, ktr in ipairs(ktrs) do
+  local undamped = vehicle{ktr = ktr, case = "undamped"}
+  local r = {ktr / 1e6}
+  for j, ctr in ipairs(ctrs) do
+    local damped = vehicle{ktr = ktr, ctr = ctr}
+    local a = study.pct(study.gc(undamped, speed, "middle", 8), study.gc(damped, speed, "middle", 8))
+    local b = study.pct(study.gc(undamped, speed, "middle", 9.63),
+                        study.gc(damped, speed, "middle", 9.63))
+    local pu, fu = pitch_peak(undamped)
+    local pd = pitch_peak(damped)
+    local c = study.pct(pu, pd)
+    r[#r + 1], r[#r + 2], r[#r + 3] = study.f(a, 2), study.f(b, 2), study.f(c, 2)
+    csv[#csv + 1] = {ktr, ctr, a, b, c, fu}
+    for key, val in pairs({a = a, b = b, c = c}) do
+      local cv = curves[key][j]
+      cv.x[i], cv.y[i] = ktr / 1e6, val
+    end
+  end
+  rows[#rows + 1] = r
+end
+
+study.section("Figure 8 -- PSD increase, undamped vs damped rod, 200 km/h [%]")
+study.table{head = {"ktr [MN/m]", "(a) 25", "(b) 25", "(c) 25", "(a) 50", "(b) 50", "(c) 50"},
+            rows = rows,
+            note = "(a) middle, 8 Hz  (b) middle, 9.63 Hz  (c) above bogie 1, carbody-pitch peak;"
+              .. "\n25, 50: ctr of the damped rod in kN·s/m"}
+study.csv(o, "fig08", {"ktr", "ctr", "a_middle_8Hz_pct", "b_middle_9.63Hz_pct",
+  "c_bogie1_pitch_peak_pct", "pitch_peak_undamped_Hz"}, csv)
+
+-- The maxima the paper's text quotes.
+local function maximum(key, j)
+  local cv, best = curves[key][j], 1
+  for i = 2, #cv.y do if cv.y[i] > cv.y[best] then best = i end end
+  return cv.y[best], cv.x[best]
+end
+study.section("Figure 8 -- the largest increases, paper vs railvib")
+local quoted = {
+  {"a", 1, 10.2, 10}, {"a", 2, 13.2, 11}, {"b", 1, 12, 19}, {"b", 2, 21.8, 20}, {"c", 2, 12.36, 10},
+}
+rows = {}
+for _, q in ipairs(quoted) do
+  local val, at = maximum(q[1], q[2])
+  rows[#rows + 1] = {string.format("(%s) ctr = %g", q[1], ctrs[q[2]] / 1e3),
+    string.format("%.2f at %g", q[3], q[4]), string.format("%.2f at %g", val, at)}
+end
+study.table{head = {"diagram", "paper: % at ktr", "railvib: % at ktr"}, rows = rows}
+study.csv(o, "fig08_maxima", {"diagram", "paper", "railvib"}, rows)
+
+local titles = {a = "(a) middle of the carbody, 8 Hz", b = "(b) middle of the carbody, 9.63 Hz",
+                c = "(c) above bogie 1, carbody-pitch peak"}
+for _, key in ipairs({"a", "b", "c"}) do
+  study.figure(o, "fig08" .. key, curves[key], {title = "PSD increase without damping " .. titles[key],
+    xlabel = "traction rod stiffness ktr [MN/m]", ylabel = "increase of PSD [%]", points = true})
+end

@@ -1,0 +1,18 @@
+-- scripts/fig11_14.lua -- Figures 11 to 14 and Table 2 of the paper: the RMS of the
+-- carbody acceleration, in the middle of the carbody and above bogie 1.
+--   Figure 11: over 10 ... 200 km/h and ktr = 10 ... 20 MN/m (damped rod);
+--   Figure 12 and Table 2: 160, 180, 200 km/h, no rod vs ktr = 10, 15, 20 MN/m;
+--   Figure 13: ktr = 20 MN/m, rod with and without damping;
+--   Figure 14: the increase without damping over speed.
+--
+--   railvib scripts/fig11_14.lua [--csv DIR] [--plot DIR] [--quick]
+local study = require("railvib.study")
+local o = study.args(arg, "fig11_14", "Figures 11-14 and Table 2: RMS of acceleration")
+
+-- The computation is shared with fig15_18.lua (lua/railvib/responses.lua):
+-- here only what differs, the measure and what the paper's text quotes.
+require("railvib.responses").run(o, {
+  what = "rms", figures = {11, 12, 13, 14}, table = 2,
+  quoted = {middle = {[180] = 6.9}, bogie1 = {[180] = 2.81}},      -- Figure 13
+  paper_max = {middle = 8.9, bogie1 = 2.9},                        -- Figure 14
+})

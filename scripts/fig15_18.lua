@@ -1,0 +1,21 @@
+-- scripts/fig15_18.lua -- Figures 15 to 18 and Table 3 of the paper: the ride
+-- comfort index NMV (EN 12299, partial vertical), in the middle of the carbody and
+-- above bogie 1.
+--   Figure 15: over 10 ... 200 km/h and ktr = 10 ... 20 MN/m (damped rod);
+--   Figure 16 and Table 3: 160, 180, 200 km/h, no rod vs ktr = 10, 15, 20 MN/m;
+--   Figure 17: ktr = 20 MN/m, rod with and without damping;
+--   Figure 18: the increase without damping over speed.
+-- NMV < 1 very comfortable, 1-2 comfortable, 2-4 medium, 4-5 uncomfortable.
+--
+--   railvib scripts/fig15_18.lua [--csv DIR] [--plot DIR] [--quick]
+local study = require("railvib.study")
+local o = study.args(arg, "fig15_18", "Figures 15-18 and Table 3: ride comfort index NMV")
+
+-- The computation is shared with fig11_14.lua (lua/railvib/responses.lua):
+-- here only what differs, the measure and what the paper's text quotes.
+require("railvib.responses").run(o, {
+  what = "nmv", figures = {15, 16, 17, 18}, table = 3,
+  quoted = {middle = {[160] = 5.6, [180] = 3.3, [200] = 3.1},      -- Figure 17
+            bogie1 = {[160] = 4.2, [180] = 5.3, [200] = 1.95}},
+  paper_max = {middle = "~10", bogie1 = "~6"},                     -- Figure 18
+})

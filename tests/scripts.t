@@ -1,0 +1,363 @@
+#!/usr/bin/env perl
+# scripts.t -- the studies (scripts/*.lua), the terminal and file plots and the
+# mode animation: every script runs and its key numbers agree with the core and
+# with MODEL.md's test vectors; plots fit 80x24 and 200x60; gnuplot writes real
+# PNG/SVG/PDF files, and its absence gives a clear message.
+use strict;
+use warnings;
+use utf8;
+binmode(Test::More->builder->$_, ":utf8") for qw(output failure_output todo_output);
+use FindBin;
+use lib "$FindBin::Bin/scripts";
+use StudyTest qw(run csv rows_where width_ok near rel_near);
+use Test::More;
+use Encode ();
+
+my $prog = StudyTest::program();
+BAIL_OUT("no program at $prog (build it first)") unless -x $prog;
+chdir $StudyTest::ROOT or die;
+my $tmp = StudyTest::tmpdir();
+my $quick = $ENV{RAILVIB_QUICK} || $ENV{RAILVIB_VALGRIND};
+
+# --------------------------------------------------------------- every script
+
+my %out;
+for my $s (qw(default fig06_07 fig08 fig09_10 fig11_14 fig15_18 paper tour)) {
+    my $r = run([$prog, "scripts/$s.lua", '--quick', '--csv', "$tmp/$s"]);
+    is($r->{status}, 0, "$s.lua runs") or diag($r->{err});
+    is($r->{err}, '', "$s.lua: nothing on stderr (no progress bar in a pipe)");
+    ok(width_ok($r->{out}, 80), "$s.lua: output lines fit 80 columns");
+    ok(!glob("$tmp/$s/*.tmp*"), "$s.lua: no temporary files left");
+    $out{$s} = $r;
+}
+unless ($quick) {
+    my $r = run([$prog, 'scripts/default.lua']);
+    is($r->{status}, 0, 'default.lua runs on the full grids');
+    like($r->{out}, qr/Explore further in the REPL:.*railvib/, 'default.lua ends with how to start the REPL');
+    ok(width_ok($r->{out}, 80), 'default.lua: fits 80 columns');
+}
+
+# --------------------------------------------------------------- default.lua
+
+# MODEL.md section 9: RMS and NMV at ktr = 10 MN/m.
+my @vectors = (
+    [qw(none 200 0.0583617 0.418197 0.137224 0.620609)],
+    [qw(damped 160 0.0942428 0.921458 0.127118 0.742424)],
+    [qw(damped 200 0.0767157 0.667068 0.146527 0.751058)],
+    [qw(undamped 160 0.102028 1.00757 0.130636 0.786101)],
+);
+my @resp = csv("$tmp/default/default_responses.csv");
+for my $v (@vectors) {
+    my ($row) = rows_where(\@resp, case => $v->[0], speed_kmh => $v->[1]);
+    ok($row, "default: row $v->[0] $v->[1] km/h") or next;
+    my @cols = qw(rms_middle nmv_middle rms_bogie1 nmv_bogie1);
+    for my $i (0 .. 3) {
+        ok(rel_near($row->{$cols[$i]}, $v->[$i + 2], 1e-5),
+           "default: $v->[0] $v->[1] km/h $cols[$i] = $v->[$i + 2]")
+            or diag("got $row->{$cols[$i]}");
+    }
+}
+my %freqs = (none => [1.175, 1.475, 6.689, 6.705, 8.010, 9.443, 9.443],
+             damped => [1.176, 1.717, 6.690, 6.702, 8.324, 9.956, 9.958]);
+my @modes = csv("$tmp/default/default_modes.csv");
+for my $case (sort keys %freqs) {
+    my @m = sort { $a->{k} <=> $b->{k} } rows_where(\@modes, case => $case);
+    is(scalar @m, 7, "default: 7 modes for $case");
+    my $ok = 1;
+    for my $k (0 .. 6) { $ok &&= $m[$k] && near($m[$k]{f_Hz}, $freqs{$case}[$k], 1e-3) }
+    ok($ok, "default: $case natural frequencies to 1e-3 Hz")
+        or diag(join ' ', map { $_->{f_Hz} } @m);
+}
+# Table 2's railvib column is the ratio of the responses above.
+my @tab = csv("$tmp/default/default_tables.csv");
+is(scalar @tab, 36, 'default: Tables 2 and 3 have 36 numbers');
+my ($t2) = rows_where(\@tab, table => 'table2', point => 'middle', speed_kmh => 160, ktr => 1e7);
+ok($t2 && near($t2->{paper_pct}, 125.06, 1e-9), 'default: Table 2 paper value 125.06');
+ok($t2 && near($t2->{railvib_pct}, 100 * (0.0942428 / 0.0395360 - 1), 2e-3),
+   'default: Table 2 railvib value = damped/none - 1') or diag($t2 && $t2->{railvib_pct});
+like($out{default}{out}, qr/Table 3 -- increase of NMV/, 'default: prints Table 3');
+
+# --------------------------------------------------------------- paper.lua
+
+my @paper = csv("$tmp/paper/paper.csv");
+is(scalar(grep { $_->{id} !~ /^fig/ } @paper), 51, 'paper: the 51 numbers of MODEL.md section 9');
+is(scalar(grep { $_->{id} =~ /^fig/ } @paper), 21, 'paper: and the 21 other numbers of its text');
+my %p = map { $_->{id} => $_ } @paper;
+my %stated = (psd8_ktr10 => 43.34, psd8_ktr15 => 115.29, psd8_ktr20 => 154.95,
+              psd963_ktr20_10 => 400, psd8_undamped => 3.3, psd963_undamped => 11.8,
+              psd189_undamped => 4.7, peak_bounce => 1.17, peak_bending => 8,
+              peak_bogie_bounce => 6.65, peak_bogie_pitch => 9.63, peak_pitch_none => 1.46,
+              peak_pitch_ktr10 => 1.72, peak_pitch_ktr15 => 1.81, peak_pitch_ktr20 => 1.89,
+              table2_middle_160_ktr10 => 125.06, table2_bogie1_200_ktr20 => 14.07,
+              table3_middle_180_ktr15 => 212.68, table3_bogie1_160_ktr10 => 42.21);
+for my $id (sort keys %stated) {
+    ok($p{$id} && near($p{$id}{paper}, $stated{$id}, 1e-9), "paper: $id states $stated{$id}");
+}
+# What MODEL.md says a faithful implementation gives.
+for ([psd8_ktr10 => 41.1], [psd8_ktr15 => 113.7], [psd8_ktr20 => 157.4]) {
+    ok($p{$_->[0]} && near($p{$_->[0]}{railvib}, $_->[1], 0.05), "paper: $_->[0] railvib $_->[1] %")
+        or diag($p{$_->[0]} && $p{$_->[0]}{railvib});
+}
+for my $k (10, 15, 20) {
+    my $r = $p{"table2_middle_180_ktr$k"};
+    ok($r && abs($r->{railvib} - $r->{paper}) < 2, "paper: Table 2, 180 km/h middle, ktr $k within 2 points");
+}
+{
+    my ($r, $n) = ($p{table2_middle_160_ktr10}, $p{table3_middle_160_ktr10});
+    my ($rr, $rn) = ($r->{railvib} / $r->{paper} - 1, $n->{railvib} / $n->{paper} - 1);
+    ok($rr > 0.05 && $rr < 0.15, 'paper: Table 2 at 160 km/h reads about 10 % higher') or diag($rr);
+    ok($rn > 0.12 && $rn < 0.30, 'paper: Table 3 at 160 km/h reads about 20 % higher') or diag($rn);
+}
+my $marks_ok = 1;
+for my $r (@paper) {
+    my $far = abs($r->{rel_pct}) > 3 ? 1 : 0;
+    $marks_ok &&= ($r->{marked} == $far);
+}
+ok($marks_ok, 'paper: exactly the rows off by more than 3 % are marked');
+like($out{paper}{out}, qr/\d+ of 72 numbers differ from the paper by more than 3 %/, 'paper: summary line');
+my @pv = csv("$tmp/paper/paper_values.csv");
+for my $v (@vectors) {
+    next unless $v->[1] == 160 || $v->[1] == 200;
+    next if $v->[0] eq 'undamped';
+    my ($row) = rows_where(\@pv, what => 'rms', point => 'middle', speed_kmh => $v->[1],
+                           case => $v->[0], ($v->[0] eq 'none' ? () : (ktr => 1e7)));
+    ok($row && rel_near($row->{value}, $v->[2], 1e-5), "paper: RMS $v->[0] $v->[1] middle = $v->[2]");
+    ($row) = rows_where(\@pv, what => 'nmv', point => 'middle', speed_kmh => $v->[1],
+                        case => $v->[0], ($v->[0] eq 'none' ? () : (ktr => 1e7)));
+    ok($row && rel_near($row->{value}, $v->[3], 1e-5), "paper: NMV $v->[0] $v->[1] middle = $v->[3]");
+}
+
+# --------------------------------------------------------------- figure scripts vs the core
+
+# A number straight from the API, for cross-checks.
+sub lua {
+    my ($code) = @_;
+    my $r = run([$prog, '-e', $code]);
+    diag($r->{err}) if $r->{status};
+    chomp(my $v = $r->{out});
+    return $v;
+}
+{
+    my @inc = csv("$tmp/fig06_07/fig06_increase.csv");
+    my $core = lua('local a = vehicle{ktr = 20e6}:psd{speed = 200}:at(8) '
+                 . 'local b = vehicle{case = "none"}:psd{speed = 200}:at(8) print(100 * (a / b - 1))');
+    ok(near($inc[2]{railvib_pct}, $core, 0.01), 'fig06_07: 8 Hz increase for ktr 20 = s:at(8) ratio')
+        or diag("$inc[2]{railvib_pct} vs $core");
+    my @f7 = csv("$tmp/fig06_07/fig07_increase.csv");
+    ok(near($f7[2]{railvib_pct}, 4.69, 0.05), 'fig06_07: 1.89 Hz undamped vs damped, bogie 1');
+    ok(-s "$tmp/fig06_07/fig06a_none.csv", 'fig06_07: spectra written as CSV');
+}
+{
+    my @f8 = csv("$tmp/fig08/fig08.csv");
+    my ($r) = rows_where(\@f8, ktr => 2e7, ctr => 25e3);
+    my @f7 = csv("$tmp/fig06_07/fig07_increase.csv");
+    ok($r && near($r->{a_middle_8Hz_pct}, $f7[0]{railvib_pct}, 0.01),
+       'fig08: (a) at ktr 20, ctr 25 equals Figure 7 at 8 Hz');
+    ($r) = rows_where(\@f8, ktr => 1e7, ctr => 50e3);
+    ok($r && near($r->{c_bogie1_pitch_peak_pct}, 12.34, 0.05), 'fig08: (c) at ktr 10, ctr 50 = 12.34 %');
+}
+{
+    my @inc = csv("$tmp/fig09_10/fig09_10_increase.csv");
+    my $core = lua('local a = vehicle{ktr = 20e6}:psd{speed = 147}:at(9.63) '
+                 . 'local b = vehicle{ktr = 10e6}:psd{speed = 147}:at(9.63) print(100 * (a / b - 1))');
+    ok(near($inc[2]{railvib_pct}, $core, 0.01), 'fig09_10: 9.63 Hz, 147 km/h increase = core');
+    my @all = csv("$tmp/fig09_10/fig09_10.csv");
+    my ($r) = rows_where(\@all, f_Hz => 8, point => 'middle', ktr => 1e7, speed_kmh => 200);
+    my $g = lua('print(vehicle():psd{speed = 200}:at(8))');
+    ok($r && rel_near($r->{psd}, $g, 1e-9), 'fig09_10: PSD at 8 Hz, 200 km/h = s:at(8)');
+}
+for ([fig11_14 => 'table2', 'rms', 0.0942428, 0.0583617], [fig15_18 => 'table3', 'nmv', 0.921458, 0.418197]) {
+    my ($s, $t, $w, $d160, $n200) = @$_;
+    my @rows = csv("$tmp/$s/$t.csv");
+    my ($r) = rows_where(\@rows, point => 'middle', speed_kmh => 160, ktr => 1e7);
+    ok($r && rel_near($r->{"${w}_damped"}, $d160, 1e-5), "$s: $w damped 160 km/h middle = $d160");
+    ($r) = rows_where(\@rows, point => 'middle', speed_kmh => 200, ktr => 1e7);
+    ok($r && rel_near($r->{"${w}_none"}, $n200, 1e-5), "$s: $w none 200 km/h middle = $n200");
+    ok(-s "$tmp/$s/" . ($s eq 'fig11_14' ? 'fig11' : 'fig15') . '_damped.csv', "$s: the sweep as CSV");
+}
+like($out{tour}{out}, qr/Step 6 -- ride comfort/, 'tour: reaches the last step without a terminal');
+{
+    my $r = run([$prog, 'tests/scripts/crosscheck.lua']);
+    my ($worst) = $r->{out} =~ /^worst (\S+)/m;
+    ok(defined $worst && $worst < 1e-9,
+       'the core\'s PSD agrees with a plain Lua restatement of MODEL.md (1e-9)') or diag($r->{out} . $r->{err});
+}
+
+{
+    my $r = run([$prog, 'scripts/fig08.lua', '--bogus']);
+    is($r->{status}, 2, 'a wrong argument: exit status 2');
+    like($r->{err}, qr/unknown argument '--bogus'.*usage:/s, 'a wrong argument: usage on stderr');
+}
+
+# --------------------------------------------------------------- terminal plots
+
+my %objects = (
+    spectrum => 'vehicle():psd{speed = 200}',
+    frf      => 'vehicle():frf{speed = 200, at = "bogie1"}',
+    family   => '{vehicle{case = "none"}:psd{speed = 200}, vehicle():psd{speed = 200}, '
+              . 'vehicle{ktr = 20e6}:psd{speed = 200, at = "bogie1"}}',
+    sweep    => 'vehicle():sweep{speed = {10, 200, 10}, ktr = {10e6, 20e6, 5e6}, '
+              . 'at = {"middle", "bogie1"}, what = {"rms", "nmv"}}',
+    data     => '{x = {1, 2, 3, 4}, y = {0.1, 0.4, 0.9, 1.6}, label = "squares"}',
+    row      => 'vehicle():sweep{speed = {10, 200, 10}, ktr = {10e6, 20e6, 5e6}, at = "middle"}.rms.middle[1]',
+    rows     => 'vehicle():sweep{speed = {10, 200, 10}, ktr = {10e6, 20e6, 5e6}, at = "middle"}.rms.middle',
+    datalist => '{{x = {0, 1}, y = {0, 1}, label = "a"}, {x = {0, 1}, y = {1, 0}, label = "b"}}',
+);
+for my $name (sort keys %objects) {
+    for my $size ([80, 24], [200, 60], [40, 12]) {
+        my ($w, $h) = @$size;
+        my $r = run([$prog, '-e', "io.write(plot($objects{$name}, {width = $w, height = $h, print = false}))"]);
+        my @lines = split /\n/, $r->{out};
+        ok($r->{status} == 0 && @lines >= 8 && @lines <= $h, "plot $name at ${w}x$h: at most $h lines")
+            or diag($r->{err} . "lines: " . scalar @lines);
+        ok(width_ok($r->{out}, $w), "plot $name at ${w}x$h: no line wider than $w");
+        like($r->{out}, qr/[\x{2801}-\x{28ff}]/, "plot $name at ${w}x$h: braille curves");
+    }
+}
+{
+    my $r = run([$prog, '-e', 'plot(vehicle():psd{speed = 200})'], COLUMNS => 200, LINES => 60);
+    my @lines = split /\n/, $r->{out};
+    ok(@lines <= 60 && @lines > 40 && width_ok($r->{out}, 200), 'plot sizes itself from COLUMNS/LINES');
+    unlike($r->{out}, qr/\e\[/, 'no colour escapes when not on a terminal');
+    $r = run([$prog, '-e', 'plot(vehicle():psd{speed = 200})'], COLUMNS => undef, LINES => undef);
+    @lines = split /\n/, $r->{out};
+    ok(@lines <= 24 && width_ok($r->{out}, 80), 'plot falls back to 80x24');
+    like($r->{out}, qr/▼/, 'a spectrum plot marks its peaks');
+    like($r->{out}, qr/frequency \[Hz\]/, 'a spectrum plot labels its axis');
+    like($r->{out}, qr/carbody bending/, 'a spectrum plot names its peaks');
+    $r = run([$prog, '-e', 'local s = plot({x = {1, 2}, y = {1, 2}}, {print = false}) '
+                         . 'io.write(#s > 0 and "returned" or "empty")']);
+    is($r->{out}, 'returned', 'print = false only returns the drawing');
+    $r = run([$prog, '-e', 'io.write(plot(vehicle():psd{speed = 200}, {log = false, width = 80, height = 24, print = false}))']);
+    unlike($r->{out}, qr/1e-\d/, 'log = false gives a linear axis');
+    $r = run([$prog, '-e', 'plot({x = {1, 2}, y = {1, 2}}, {width = 10})']);
+    like($r->{err}, qr/option 'width': expected an integer in \[30, 1000\], got 10/, 'a bad width is named');
+    $r = run([$prog, '-e', 'plot(42)']);
+    like($r->{err}, qr/plot: expected a spectrum.*got number/, 'a bad object is named');
+}
+
+for my $seed (1, 2) {
+    my $r = run([$prog, 'tests/scripts/fuzz_plot.lua', $seed, $quick ? 200 : 2000]);
+    like($r->{out}, qr/^drawn \d+ refused \d+$/m, "plot survives random and hostile input (seed $seed)")
+        or diag($r->{err});
+}
+
+# --------------------------------------------------------------- files through gnuplot
+
+my $have_gnuplot = !system('command -v gnuplot >/dev/null 2>&1');
+SKIP: {
+    skip 'gnuplot is not installed (apt-get install gnuplot-nox)', 11 unless $have_gnuplot;
+    my $dir = "$tmp/files";
+    mkdir $dir;
+    for my $ext (qw(png svg pdf)) {
+        my $r = run([$prog, '-e', "print(plot($objects{family}, {out = '$dir/f.$ext'}))"]);
+        is($r->{status}, 0, "plot to .$ext") or diag($r->{err});
+        my $head = StudyTest::slurp("$dir/f.$ext") // '';
+        if ($ext eq 'png') { is(substr($head, 0, 8), "\x89PNG\r\n\x1a\n", 'the PNG has the PNG signature') }
+        elsif ($ext eq 'svg') { like($head, qr/<svg/, 'the SVG is SVG') }
+        else { like($head, qr/^%PDF/, 'the PDF is PDF') }
+    }
+    my @left = grep { !/\/f\.(png|svg|pdf)$/ } glob("$dir/*");
+    is("@left", '', 'no temporary files left beside the figures');
+    my $r = run([$prog, 'scripts/fig08.lua', '--quick', '--plot', "$tmp/fig08plots"]);
+    is($r->{status}, 0, 'a script with --plot DIR runs') or diag($r->{err});
+    is(substr(StudyTest::slurp("$tmp/fig08plots/fig08a.png") // '', 0, 8), "\x89PNG\r\n\x1a\n",
+       'a script with --plot DIR writes PNG figures');
+    $r = run([$prog, '-e', "plot($objects{data}, {out = '$tmp/no/such/dir/f.png'})"]);
+    like($r->{err}, qr/plot: cannot write \S+f\.png: No such file or directory/, 'an unwritable file is named');
+    $r = run([$prog, '-e', "plot($objects{sweep}, {out = '$dir/s.svg', what = 'nmv'})"]);
+    like(StudyTest::slurp("$dir/s.svg") // '', qr/velocity \[km\/h\]/, 'a sweep figure labels velocity [km/h]');
+}
+{
+    my $r = run([$prog, '-e', "plot({x = {1, 2}, y = {1, 2}}, {out = '$tmp/x.jpg'})"]);
+    like($r->{err}, qr/expected a name ending in \.png, \.svg or \.pdf/, 'an unknown file type is named');
+    # no gnuplot on the PATH: a clear message, no file, and the terminal plot still works
+    # ... a PATH with every program of the real one but gnuplot
+    my $empty = "$tmp/nognuplot";
+    mkdir $empty;
+    for my $d (split /:/, $ENV{PATH}) {
+        for my $f (glob("$d/*")) {
+            (my $n = $f) =~ s{.*/}{};
+            next if $n =~ /^gnuplot/ || -e "$empty/$n" || !-x $f;
+            symlink $f, "$empty/$n";
+        }
+    }
+    $r = run([$prog, '-e', "plot($objects{spectrum}, {out = '$tmp/none.png'})"], PATH => $empty);
+    like($r->{err}, qr/apt-get install gnuplot-nox/, 'without gnuplot: the message names the package');
+    ok(!-e "$tmp/none.png", 'without gnuplot: no file');
+    $r = run([$prog, '-e', "io.write(plot($objects{spectrum}, {width = 80, height = 24, print = false}))"],
+             PATH => $empty);
+    like($r->{out}, qr/[\x{2801}-\x{28ff}]/, 'without gnuplot: the terminal plot works');
+    $r = run([$prog, 'scripts/fig08.lua', '--quick', '--plot', "$tmp/nogp"], PATH => $empty);
+    is($r->{status}, 0, 'without gnuplot: a script with --plot still runs');
+    my @n = $r->{err} =~ /gnuplot-nox/g;
+    is(scalar @n, 1, 'without gnuplot: the script says so once');
+}
+
+# --------------------------------------------------------------- animation
+
+{
+    my $r = run([$prog, '-e', 'local n, last = vehicle():animate(5, {frames = 3, fps = 50, width = 80, '
+                            . 'height = 16, print = false}) io.write(last) print(n)']);
+    is($r->{status}, 0, 'animate runs') or diag($r->{err});
+    like($r->{out}, qr/mode 5: carbody bending.*\n3\n\z/s, 'animate draws 3 frames of the bending mode');
+    ok(width_ok($r->{out}, 80), 'animate: fits its width');
+    like($r->{out}, qr/[\x{2801}-\x{28ff}]/, 'animate: the beam in braille');
+    $r = run([$prog, '-e', 'vehicle():animate(2, {frames = 4, fps = 100})']);
+    my @titles = $r->{out} =~ /mode 2:/g;
+    is(scalar @titles, 4, 'animate prints each frame (no cursor moves in a pipe)');
+    unlike($r->{out}, qr/\e\[/, 'animate: no escapes in a pipe');
+    $r = run([$prog, '-e', 'vehicle():animate(99)']);
+    like($r->{err}, qr/animate: mode: expected an integer in \[1, 7\], got 99/, 'animate: a bad mode is named');
+    # Ctrl-C: SIGINT to the process group stops it cleanly
+    $r = run([$prog, '-e', 'vehicle():animate(1, {frames = 1e9, fps = 20}) print("stopped cleanly")'],
+             _interrupt_after => 0.5, _interrupt_when => qr/mode 1:.*mode 1:/s);
+    like($r->{out}, qr/stopped cleanly/, 'Ctrl-C stops the animation and returns');
+    is($r->{status}, 0, 'Ctrl-C: exit status 0');
+}
+
+# --------------------------------------------------------------- on a terminal (tmux)
+
+SKIP: {
+    skip 'tmux is not installed', 11 unless StudyTest::have_tmux();
+    require "$FindBin::Bin/repl/RVTest.pm";
+    my $env = RVTest::clean_env("$tmp/tty");
+    my $t = RVTest->new_tmux;
+    # the screen as characters, polled until it matches
+    my $see = sub {
+        my ($re, $name) = @_;
+        my ($scr, $limit) = ('', time + $StudyTest::TIMEOUT);
+        while (time < $limit) {
+            $scr = Encode::decode('UTF-8', $t->screen, Encode::FB_QUIET);
+            last if $scr =~ $re;
+            select(undef, undef, undef, 0.03);
+        }
+        ok($scr =~ $re, $name) or diag("screen was:\n$scr");
+        return $scr;
+    };
+    $t->start($env);
+    $see->(qr/^>/m, 'the REPL starts');
+    $t->line('plot({x = {1, 2, 3}, y = {1, 4, 9}, label = "sq"}, {height = 12})');
+    $t->line('print("after" .. "plot")');
+    my $scr = $see->(qr/^afterplot$/m, 'plot at the prompt');
+    my @axes = $scr =~ /└/g;
+    is(scalar @axes, 1, 'plot at the prompt draws once (the returned drawing is not printed again)');
+    $t->line('vehicle():animate(5)');
+    $see->(qr/Ctrl-C to stop/, 'animate runs at the prompt');
+    $t->press('C-c');
+    $t->line('print("back" .. "again")');
+    $see->(qr/^backagain$/m, 'Ctrl-C stops the animation and the prompt comes back');
+    my $cursor = `tmux -L $t->{sock} display -p -t $t->{target} '#{cursor_flag}'`;
+    is($cursor + 0, 1, 'the cursor is visible again');
+    $t->line('s = require("railvib.study") for i = 1, 40 do local c = os.clock() '
+           . 'repeat until os.clock() - c > 0.03 s.progress(i, 40, "busy") end print("fin" .. "ished")');
+    $see->(qr/busy \[█+/, 'a loop over 0.5 s shows a progress bar on a terminal');
+    $see->(qr/^finished$/m, 'the loop ends');
+    $t->start($env, 'scripts/tour.lua');
+    $see->(qr/\[Enter: next step, q: quit\]/, 'the tour pauses on a terminal');
+    $t->line('q');
+    $see->(qr/\[exit 0\]/, 'q ends the tour');
+    $t->kill_server;
+}
+
+done_testing();
