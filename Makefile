@@ -7,6 +7,7 @@
 #   make docs       regenerate the parameter tables of the man page and README
 #   make install    PREFIX=/usr/local DESTDIR=
 #   SAN=1           build with AddressSanitizer and UndefinedBehaviorSanitizer
+#   V=1             show the compiler's command lines
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -41,6 +42,14 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/core -Isrc/lua \
              -DRV_LUADIR='"$(DATADIR)/lua"' $(PKG_CFLAGS)
 LIBS     = $(PKG_LIBS) -lm
 
+ifeq ($(V),1)
+  Q =
+  say = @:
+else
+  Q = @
+  say = @printf '  %-6s %s\n'
+endif
+
 CORE_SRC = $(wildcard src/core/*.c)
 HOST_SRC = $(wildcard src/lua/*.c) $(wildcard src/repl/*.c)
 TEST_SRC = $(wildcard tests/core/*.c)
@@ -60,21 +69,26 @@ all: $(PROGRAM)
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+	$(say) CC $<
+	$(Q)$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
 
 $(CORELIB): $(CORE_OBJ)
-	$(AR) rcs $@ $^
+	$(say) AR $@
+	$(Q)$(AR) rcs $@ $^
 
 $(PROGRAM): $(HOST_OBJ) $(CORELIB)
-	$(CC) $(LDFLAGS) -o $@ $(HOST_OBJ) $(CORELIB) $(LIBS)
+	$(say) LINK $@
+	$(Q)$(CC) $(LDFLAGS) -o $@ $(HOST_OBJ) $(CORELIB) $(LIBS)
 
 $(TESTBIN): $(TEST_OBJ) $(CORELIB)
-	$(CC) $(LDFLAGS) -o $@ $(TEST_OBJ) $(CORELIB) $(CMOCKA_LIBS) $(LIBS)
+	$(say) LINK $@
+	$(Q)$(CC) $(LDFLAGS) -o $@ $(TEST_OBJ) $(CORELIB) $(CMOCKA_LIBS) $(LIBS)
 
 $(BUILD)/tests/core/%.o: ALL_CFLAGS += $(CMOCKA_CFLAGS)
 
 $(BENCHBIN): $(BUILD)/tests/bench/bench.o $(CORELIB)
-	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS)
+	$(say) LINK $@
+	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(LIBS)
 
 # Install what is missing (apt-get; sudo when not root), or say what to install.
 deps:
