@@ -43,4 +43,20 @@ for my $o (qw(-e -i -l -v -E -W -h --help --params-doc --)) {
     like($text, qr/^\.(?:B|BI|BR) (?:.*[\s"])?\Q$roff\E(?=[\s"]|$)/m, "option $o is documented");
 }
 
+# -h and the page's OPTIONS section list the same options
+my $usage = RVTest::run(args => ['-h'], env => RVTest::clean_env(RVTest::tmpdir()));
+my %inusage;
+for (split /\n/, $usage->{out}) {
+    next unless /^\s+(-[^\s,]*)(?:,\s+(--\S+))?/;
+    $inusage{$_} = 1 for grep { defined } $1, $2;
+}
+my ($optsec) = $text =~ /^\.SH OPTIONS\n(.*?)^\.SH /ms;
+my %inpage;
+my @tp = ($optsec // '') =~ /^\.TP\n\.B[IR]? ([^\n]*)/mg;
+for my $l (@tp) {
+    $inpage{$1 =~ s/\\-/-/gr} = 1 while $l =~ /(?:^|[\s"])(\\-(?:\\-|[A-Za-z])*)/g;
+}
+is(join(' ', sort keys %inpage), join(' ', sort keys %inusage),
+   'railvib -h and the OPTIONS section of the page list the same options');
+
 done_testing();

@@ -124,6 +124,36 @@ $t->press('Tab');
 see(qr/^> v:rms\{speed$/m, 'option names complete inside v:rms{');
 $t->press('C-u');
 
+# The list readline shows for "$typed<Tab><Tab>" (a fresh marker first, so
+# an earlier list of the same line is not read).
+sub menu {
+    my ($typed) = @_;
+    sync();
+    $t->type($typed);
+    $t->press('Tab', 'Tab');
+    my $s = $t->wait_for(qr/^> \Q$typed\E\n(?:.*\n)*?> \Q$typed\E$/m);
+    my ($list) = ($s // '') =~ /^> \Q$typed\E\n((?:.*\n)*?)> \Q$typed\E$/m;
+    $t->press('C-u');
+    return $list // '';
+}
+# the settable parameters inside vehicle{, v:copy{, v:set{ (not kmc, which
+# is derived and read-only); all readable names after v.
+for my $typed ('vehicle{k', 'v:copy{k', 'v:set{k', 'v:sweep{k') {
+    my $l = menu($typed);
+    ok($l =~ /\bktr\b/ && $l =~ /\bkps\b/ && $l !~ /\bkmc\b/,
+       "$typed<Tab><Tab> offers the settable parameters, not kmc") or diag($l);
+}
+my $l = menu('v.k');
+ok($l =~ /\bktr\b/ && $l =~ /\bkmc\b/, 'v.k<Tab><Tab> offers the readable ones, kmc too') or diag($l);
+$t->type('v:set{zeta');
+$t->press('Tab');
+see(qr/^> v:set\{zeta_c$/m, 'v:set{zeta<Tab> completes zeta_c (derived, settable)');
+$t->press('C-u');
+$t->line('saved_settable = railvib.settable; railvib.settable = nil');
+$l = menu('vehicle{k');
+ok($l =~ /\bktr\b/ && $l =~ /\bkmc\b/, 'without railvib.settable, railvib.paramnames is offered') or diag($l);
+$t->line('railvib.settable = saved_settable');
+
 # hostile tables: numeric keys, cycles, __index and __pairs that raise,
 # a __complete that raises or returns junk
 $t->line('h = setmetatable({[1] = 1, [2.5] = 2, [true] = 3, zeta1 = 1, zeta2 = 2}, '
@@ -190,8 +220,9 @@ $m = sync();
 my $h = RVTest::read_file($histfile);
 ok(defined $h, "the history file is created with its folders ($histfile)");
 $h //= '';
-like($h, qr/^1\+1\n"a"\.\."b", 3\nfor i=1,2 do\nprint\(i\*10\) end\n/m, 'lines are written to it as they are entered');
-like($h, qr/^hist_a = 1\nhist_b = 2\n/m, 'with no consecutive duplicates');
+like($h, qr/^#\d+\n1\+1\n#\d+\n"a"\.\."b", 3\n#\d+\nfor i=1,2 do\nprint\(i\*10\) end\n#\d+\n/m,
+     'statements are written to it as they are entered, one entry each (a timestamp line, then its lines)');
+like($h, qr/^hist_a = 1\n#\d+\nhist_b = 2\n/m, 'with no consecutive duplicates');
 unlike($h, qr/never/, 'a line dropped by Ctrl-C is not in it');
 $t->press('C-d');
 see(qr/^\[exit 0\]$/m, 'Ctrl-D exits with status 0');
@@ -203,10 +234,31 @@ see(qr/^> \Qprint('$m' .. '!')\E$/m, 'Up recalls the last line of the previous s
 $t->press('Up', 'Up');
 see(qr/^> hist_a = 1$/m, 'and earlier ones, duplicates folded');
 $t->press('C-u');
+# ---- a statement on several lines is one history entry -------------------
+$t->line('for i=1,2 do');
+$t->line('print(i+100)');
+$t->line('end');
+see(qr/^>> end\n101\n102\n>$/m, 'a statement on three lines runs');
+like(RVTest::read_file($histfile) // '', qr/^#\d+\nfor i=1,2 do\nprint\(i\+100\)\nend\n\z/m,
+     'it is appended to the history file at once, as one entry with its newlines');
+$m = sync();
+$t->press('Up', 'Up');
+see(qr/^> for i=1,2 do\nprint\(i\+100\)\nend$/m, 'Up recalls the whole statement, not its last line');
+$t->press('Enter');
+see(qr/^end\n101\n102\n>$/m, 'and Enter runs it whole again');
+$t->press('Up');
+see(qr/^> for i=1,2 do\nprint\(i\+100\)\nend$/m, 'the statement run again is the newest entry');
+$t->press('C-u');
 $t->line('print("bye") os.exit(3)');
 see(qr/^bye\n\[exit 3\]$/m, 'os.exit in the REPL exits with its status');
 like(RVTest::read_file($histfile) // '', qr/^print\("bye"\) os\.exit\(3\)$/m,
      'the line that called os.exit is in the history');
+$t->start($env);
+see(qr/^>$/m, 'another session starts');
+$t->press('Up', 'Up');
+see(qr/^> for i=1,2 do\nprint\(i\+100\)\nend$/m, 'the multi-line entry is read back whole from the file');
+$t->press('C-u', 'C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
 
 my $h2 = "$tmp/elsewhere/deep/hist";
 $t->start({ %$env, RAILVIB_HISTORY =>$h2 });
@@ -233,9 +285,26 @@ $t->start({ %$env, RAILVIB_HISTORY => "$tmp/bighist" });
 see(qr/^>$/m, 'a session with a long history file starts');
 $t->press('C-d');
 see(qr/^\[exit 0\]$/m, 'and exits');
-my @lines = split /\n/, RVTest::read_file("$tmp/bighist") // '';
-ok(@lines <= 1000 && @lines >= 900 && $lines[-1] eq 'line1200 = 1200',
-   'the history file is kept to at most 1000 lines, the newest ones (' . scalar(@lines) . ')');
+my $bh = RVTest::read_file("$tmp/bighist") // '';
+my @entries = $bh =~ /^#\d+\n([^\n]*)\n/mg;
+ok(@entries == 1000 && $entries[0] eq 'line201 = 201' && $entries[-1] eq 'line1200 = 1200'
+   && $bh =~ /\A#\d+\n/ && $bh !~ /^line200 = 200$/m,
+   'an old one-line-per-entry file is rewritten with timestamps, its newest 1000 entries kept ('
+   . scalar(@entries) . ')');
+
+# a file of multi-line entries is cut at entry boundaries, never inside one
+my $mbig = join '', map { "#1700000000\nfor i=1,$_ do\nend\n" } 1 .. 1200;
+RVTest::write_file("$tmp/mbighist", $mbig);
+$t->start({ %$env, RAILVIB_HISTORY => "$tmp/mbighist" });
+see(qr/^>$/m, 'a session with a long multi-line history file starts');
+$t->press('Up');
+see(qr/^> for i=1,1200 do\nend$/m, 'Up recalls its newest multi-line entry whole');
+$t->press('C-u', 'C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
+$bh = RVTest::read_file("$tmp/mbighist") // '';
+my @ml = $bh =~ /^#\d+\nfor i=1,(\d+) do\nend\n/mg;
+ok(@ml == 1000 && $ml[0] == 201 && $ml[-1] == 1200 && $bh =~ /\A#1700000000\nfor i=1,201 do\nend\n/,
+   'the file keeps its newest 1000 entries whole (' . scalar(@ml) . ')');
 
 # ---- Ctrl-Z and fg: the terminal mode comes back ------------------------
 SKIP: {

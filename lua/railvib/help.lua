@@ -122,6 +122,7 @@ s.speed (km/h), s.point (the point as given), s.x (m), s.case, s.label,
 s.band, s.df, s.track, s.vehicle (a copy of the vehicle)
 s:at(f)     Gc at f Hz, solved afresh (not interpolated)
 s:peaks()   the local maxima, refined: list of {f =, psd =, mode =, mode_f =}
+            (mode nil when no mode is close; s:peaks{min = 1e-3}: help "peaks")
 s:rms()     s:nmv()   exact over the spectrum's band
 s:csv(path) writes "f_Hz,psd" (atomically: a temporary file, then rename)
 (s:at is the method; the point the spectrum is at is s.point.)
@@ -133,11 +134,17 @@ Example:
 
 add("peaks", "the peaks of a spectrum", [[
 s:peaks()  ->  list of {f = Hz, psd =, mode = name, mode_f = Hz}, the local
-maxima of the sampled PSD refined by Brent's method, each with the nearest
-damped mode.  Prints as a table; p:csv(path) writes it.
+maxima of the sampled PSD refined by Brent's method, each with the damped mode
+it belongs to: the nearest one within 15 % of that mode's frequency or 0.5 Hz,
+whichever is wider.  A peak farther than that from every mode (a lobe of the
+wheelbase filter, say at 30 Hz) has mode = nil and mode_f = nil.
+s:peaks{min = share}  drops the peaks below share times the highest one
+(share in [0, 1]; e.g. min = 1e-3 keeps those within 30 dB of the top).
+Prints as a table; p:csv(path) writes it.
 
 Example:
-  v:psd{speed = 200, at = "bogie1"}:peaks()]], "responses")
+  v:psd{speed = 200, at = "bogie1"}:peaks()
+  v:psd{speed = 200}:peaks{min = 1e-2}]], "responses")
 
 add("frf", "the acceleration FRF at a point", [[
 v:frf{speed = km/h, at = point, band =, df =}  ->  frf object h
@@ -168,6 +175,32 @@ Example:
   t = v:sweep{speed = {10, 200, 1}, ktr = {10e6, 20e6, 1e6},
               at = {"middle", "bogie1"}, what = {"rms", "nmv"}}
   t.nmv.middle[1][191]    -- ktr = 10 MN/m, 200 km/h]], "responses")
+
+add("order", "the order of a sweep's axes", [[
+order = {names}  for v:sweep: the swept names (parameters and "case"),
+outermost first; every swept name is listed once.  It sets t.params and the
+order of t.combos (the last name varies fastest).  Without it: case first,
+then the parameter table's order (help "params").  speed is always innermost.
+
+Example:
+  t = v:sweep{speed = {100, 200, 50}, ktr = {10e6, 20e6, 5e6}, ctr = {0, 25e3, 25e3},
+              order = {"ctr", "ktr"}}
+  t.combos[2]             --> {ctr = 0.0, ktr = 15000000.0}]], "options")
+
+add("csv", "writing results as CSV files", [[
+x:csv(path)  ->  x, for every result:
+  s:csv   spectrum: f_Hz,psd                 h:csv  frf: f_Hz,re,im,mag,phase_rad
+  m:csv   modes: index,f,zeta,f_undamped,name
+  p:csv   peaks: f,psd,mode,mode_f           (v:params():csv too)
+  t:csv   sweep: the swept names,speed_kmh,rms_<at>,nmv_<at>... one row per
+          combination and speed (all of them, not only the printed ones)
+Written atomically: a temporary file beside path, then a rename, so a failed
+write leaves no half file.  A device or pipe (/dev/stdout) is written in
+place.  Numbers with 15 significant digits; an empty cell for a missing value.
+
+Example:
+  v:psd{speed = 200}:csv("psd.csv")
+  v:sweep{speed = {10, 200, 10}}:csv("/dev/stdout")]], "library")
 
 add("speed", "the speed option", [[
 speed = km/h, a number in [1, 1000] (required by rms, nmv, psd, frf, sweep).
@@ -225,6 +258,16 @@ railvib.track_psd(f, {speed = km/h, track =})  ->  G at omega = 2 pi f, m^2 s/ra
 
 Example:
   railvib.track_psd(8, {speed = 200})]], "library")
+add("shape", "the carbody's bending shape X(x)", [[
+railvib.shape(v, x)  ->  X(x), the first free-free bending shape of v's
+carbody at x m from the front end (x in [0, lc]), normalised as MODEL.md
+says (X at the bogie pivots is v.eps).  The mode's deflection along the
+carbody is X(x) times the modal coordinate.
+
+Example:
+  v = vehicle()
+  railvib.shape(v, v.lc / 2)   -- the middle
+  railvib.shape(v, v.lc / 2 - v.ac), v.eps]], "library")
 add("comfort", "the EN 12299 words for an NMV value", [[
 railvib.comfort(nmv)  ->  "very comfortable" (< 1), "comfortable" (1-2),
 "medium" (2-4), "uncomfortable" (4-5), "very uncomfortable" (> 5).
@@ -244,8 +287,9 @@ core's table (the same as `railvib --params-doc FORMAT`).
 Example:
   print(railvib.paramdoc("text"))]], "library")
 add("railvib", "the library table", [[
-railvib.version, railvib.paramnames, railvib.enums (the strings options take),
-railvib.limits, railvib.vehicle_methods (add your own methods), railvib.ha/hb/
+railvib.version, railvib.paramnames, railvib.settable (the names vehicle{},
+v:copy{} and v:set{} accept, besides case), railvib.options (option names per
+method), railvib.enums (the strings options take), railvib.limits, railvib.vehicle_methods (add your own methods), railvib.ha/hb/
 hab, railvib.track_psd, railvib.comfort, railvib.paraminfo(), railvib.paramdoc,
 railvib.pretty (format, columns), railvib.repl_print, railvib.addhelp,
 railvib.sleep.
@@ -262,7 +306,7 @@ Example:
   print(railvib.pretty.format({1, 2, {a = 3}}))]], "library")
 
 -- the parameters, from the core's table (never retyped here)
-local function paramtopic(p)
+local function paramtopic(p, ref)
   local lines = {
     fmt("symbol %s, unit %s: %s", p.symbol, p.unit, p.meaning),
   }
@@ -279,7 +323,10 @@ local function paramtopic(p)
   if p.kind == "derived" then
     lines[#lines + 1] = fmt("  vehicle().%s", p.name)
   else
-    lines[#lines + 1] = fmt("  v = vehicle{%s = %.6g}", p.name, p.default or 1)
+    -- a settable derived one: the reference vehicle's own value
+    local value = p.default or (ref and ref[p.name])
+    lines[#lines + 1] = fmt("  v = vehicle{%s = %s}", p.name,
+                            value and fmt(p.default and "%.6g" or "%.4g", value) or "...")
     lines[#lines + 1] = fmt("  v.%s", p.name)
   end
   if p.name == "hb" then
@@ -291,11 +338,13 @@ end
 
 local railvib
 
-function M.setup(rv)
+function M.setup(rv, core)
   railvib = rv
+  local okref, ref = pcall(rv.vehicle)
   for _, p in ipairs(rv.paraminfo()) do
     if topics[p.name] == nil then
-      add(p.name, fmt("parameter: %s (%s)", p.meaning, p.unit), paramtopic(p), "parameters")
+      add(p.name, fmt("parameter: %s (%s)", p.meaning, p.unit),
+          paramtopic(p, okref and ref or nil), "parameters")
     end
   end
   -- function values back to their topics
@@ -303,7 +352,22 @@ function M.setup(rv)
   for _, name in ipairs{"params", "copy", "set", "modes", "rms", "nmv", "psd", "frf", "sweep"} do
     if vm[name] then byvalue[vm[name]] = name end
   end
-  for _, name in ipairs{"track_psd", "comfort", "paramdoc"} do
+  -- the methods of spectra and FRFs, and the csv of the result tables
+  local sm = core and core._spectrum_methods or {}
+  local hm = core and core._frf_methods or {}
+  for name, topic in pairs{at = "spectrum", peaks = "peaks", csv = "csv", rms = "spectrum",
+                           nmv = "spectrum"} do
+    if sm[name] then byvalue[sm[name]] = topic end
+  end
+  if hm.at then byvalue[hm.at] = "frf" end
+  if hm.csv then byvalue[hm.csv] = "csv" end
+  for _, mt in pairs(rv.types or {}) do
+    local idx = type(mt) == "table" and rawget(mt, "__index")
+    if type(idx) == "table" and type(rawget(idx, "csv")) == "function" then
+      byvalue[rawget(idx, "csv")] = "csv"
+    end
+  end
+  for _, name in ipairs{"track_psd", "comfort", "paramdoc", "shape", "sleep"} do
     if rv[name] then byvalue[rv[name]] = name end
   end
   for _, name in ipairs{"ha", "hb", "hab"} do

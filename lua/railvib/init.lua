@@ -17,13 +17,21 @@ end
 railvib.pretty = pretty
 railvib.repl_print = pretty.repl_print
 
--- Option names per method, for the REPL's completion.
+-- Option names per method, for the REPL's completion.  The constructor,
+-- copy and set take the settable parameters only (railvib.settable: not
+-- the derived read-only ones like kmc) and case.
 do
   local resp = {"speed", "at", "track", "band", "df"}
   local sweep = {"speed", "at", "what", "track", "band", "df", "order", "case"}
-  for _, n in ipairs(core.paramnames) do sweep[#sweep + 1] = n end
+  local params = {}
+  for _, n in ipairs(core.settable) do
+    sweep[#sweep + 1] = n
+    params[#params + 1] = n
+  end
+  params[#params + 1] = "case"
   railvib.options = {rms = resp, nmv = resp, psd = resp, frf = resp, sweep = sweep,
-                     track_psd = {"speed", "track"}}
+                     track_psd = {"speed", "track"}, peaks = {"min"},
+                     vehicle = params, copy = params, set = params}
 end
 
 ---------------------------------------------------------------- CSV output
@@ -38,8 +46,9 @@ local function csvcell(v)
   return v
 end
 
--- rows: list of lists; written atomically (temp file + rename) by the C side
-local function writecsv(fn, path, header, rows)
+-- rows: list of lists; written atomically (temp file + rename) by the C side.
+-- Errors are raised at the caller's caller (level: the user's t:csv line).
+local function writecsv(fn, path, header, rows, level)
   local out = {concat(header, ",")}
   for i, r in ipairs(rows) do
     local cells = {}
@@ -47,21 +56,23 @@ local function writecsv(fn, path, header, rows)
     out[i + 1] = concat(cells, ",")
   end
   out[#out + 1] = ""
-  core._writefile(fn, path, concat(out, "\n"))
+  -- called through pcall, the C side's message has no position of its own
+  local ok, msg = pcall(core._writefile, fn, path, concat(out, "\n"))
+  if not ok then error(msg, level + 1) end
 end
 
 local function checkself(fn, self, kind)
   local mt = getmetatable(self)
   if type(self) ~= "table" or type(mt) ~= "table" or rawget(mt, "__name") ~= "railvib." .. kind then
     error(fmt("%s: expected a %s result as self (call it as t:%s(...), with a colon), got %s",
-              fn, kind, fn, type(self)), 3)
+              fn, kind, fn, core._describe(self)), 3)
   end
 end
 
 local function checkpath(fn, path)
   if type(path) ~= "string" then
     error(fmt("%s: expected a file name, e.g. t:csv(\"out.csv\"), got %s", fn,
-              path == nil and "nil" or type(path)), 3)
+              core._describe(path)), 3)
   end
 end
 
@@ -86,7 +97,7 @@ local function records(kind, cols, head)
       end
       rows[i] = row
     end
-    writecsv("csv", path, header, rows)
+    writecsv("csv", path, header, rows, 2)
     return self
   end
   mt.__index = methods
@@ -119,7 +130,7 @@ types.params = records("params", {
   {key = "symbol", title = "symbol"},
   {key = "value", title = "value", fmt = g6},
   {key = "unit", title = "unit"},
-  {key = "kind", title = "", fmt = function(v)
+  {key = "kind", title = "kind", fmt = function(v)
      return v == "derived" and "derived" or v == "settable" and "derived, settable" or "" end,
    align = "l"},
   {key = "meaning", title = "meaning"},
@@ -203,7 +214,7 @@ do
       for j, c in ipairs(cols) do row[j] = r[c.key] == nil and "" or r[c.key] end
       out[i] = row
     end
-    writecsv("csv", path, header, out)
+    writecsv("csv", path, header, out, 2)
     return self
   end
   types.sweep = mt
@@ -265,7 +276,7 @@ _G.railvib = railvib
 _G.vehicle = core.vehicle
 
 local help = require "railvib.help"
-help.setup(railvib)
+help.setup(railvib, core)
 railvib.help = help.help
 railvib.addhelp = help.add
 _G.help = help.help

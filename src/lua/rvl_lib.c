@@ -61,8 +61,15 @@ static int l_writefile(lua_State *L) {
     return luaL_error(L, "%s: expected a file name, e.g. t:csv(\"out.csv\"), got %s", fn, got);
   }
   data = luaL_checklstring(L, 3, &len);
-  rvl_writefile(L, fn, lua_tostring(L, 2), data, len);
+  rvl_writefile(L, fn, 2, data, len);
   return 0;
+}
+
+/* core._describe(v): v as error messages describe it (-5, "x", a table) */
+static int l_describe(lua_State *L) {
+  luaL_checkany(L, 1);
+  rvl_describe(L, 1);
+  return 1;
 }
 
 /* core._interrupted(): consume a pending interrupt (for Lua-side loops) */
@@ -103,7 +110,8 @@ static int luaopen_core(lua_State *L) {
     {"vehicle", rvl_vehicle_new}, {"ha", rvl_filter_ha}, {"hb", rvl_filter_hb},
     {"hab", rvl_filter_hab}, {"track_psd", rvl_track_psd}, {"comfort", rvl_comfort}, {"shape", rvl_shape},
     {"paraminfo", l_paraminfo}, {"_settypes", l_settypes}, {"_writefile", l_writefile},
-    {"_interrupted", l_interrupted}, {"sleep", l_sleep}, {NULL, NULL}
+    {"_interrupted", l_interrupted}, {"_describe", l_describe}, {"sleep", l_sleep},
+    {NULL, NULL}
   };
   static const char *const cases[] = {"none", "damped", "undamped", NULL};
   static const char *const ats[] = {"middle", "bogie1", "bogie2", NULL};
@@ -126,6 +134,17 @@ static int luaopen_core(lua_State *L) {
     lua_rawseti(L, -2, (lua_Integer)i + 1);
   }
   lua_setfield(L, -2, "paramnames");
+  /* what vehicle{}, v:copy{}, v:set{} and v.name = accept (with "case") */
+  lua_createtable(L, (int)n, 0);
+  {
+    lua_Integer k = 0;
+    for (size_t i = 0; i < n; i++)
+      if (t[i].kind != RV_PK_DERIVED) {
+        lua_pushstring(L, t[i].name);
+        lua_rawseti(L, -2, ++k);
+      }
+  }
+  lua_setfield(L, -2, "settable");
   lua_newtable(L);
   setlist(L, "case", cases);
   setlist(L, "at", ats);

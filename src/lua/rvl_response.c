@@ -89,17 +89,10 @@ static int responsefn(lua_State *L, const char *fn, int nmv) {
 static int v_rms(lua_State *L) { return responsefn(L, "rms", 0); }
 static int v_nmv(lua_State *L) { return responsefn(L, "nmv", 1); }
 
-static double checkfreq(lua_State *L, int idx, const char *fn) {
-  double f = 0;
-  if (lua_type(L, idx) != LUA_TNUMBER || !(isfinite(f = lua_tonumber(L, idx)) && f >= 0)) {
-    const char *got = rvl_describe(L, idx);
-    luaL_error(L, "%s: expected a frequency in Hz, a finite number >= 0, got %s", fn, got);
-  }
-  return f;
-}
-
 static int filter(lua_State *L, const char *fn, double complex (*h)(double)) {
-  double complex H = h(TWO_PI * checkfreq(L, 1, fn));
+  double f = rvl_checkfreq(L, 1, fn);
+  double complex H = h(TWO_PI * f);
+  rvl_checkresult(L, fn, f, cabs(H));
   lua_pushnumber(L, cabs(H));
   lua_pushnumber(L, carg(H));
   return 2;
@@ -112,7 +105,7 @@ int rvl_filter_hab(lua_State *L) { return filter(L, "hab", rv_filter_hab); }
 /* railvib.track_psd(f, {speed =, track =}) -> G(omega), m^2 s/rad */
 int rvl_track_psd(lua_State *L) {
   static const char *const allowed[] = {"speed", "track", NULL};
-  double f = checkfreq(L, 1, "track_psd"), kmh;
+  double f = rvl_checkfreq(L, 1, "track_psd"), kmh, G;
   rv_track t;
   if (!rvl_checkopts(L, 2, "track_psd", "railvib.track_psd(8, {speed = 200})", allowed, NULL))
     return luaL_error(L, "track_psd: expected options {speed =, track =} after the frequency, "
@@ -120,7 +113,9 @@ int rvl_track_psd(lua_State *L) {
   lua_settop(L, 2);
   lua_getfield(L, 2, "speed"); kmh = rvl_opt_speed(L, -1, "track_psd", 1);
   lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, "track_psd", &t);
-  lua_pushnumber(L, rv_track_psd(&t, TWO_PI * f, RV_KMH(kmh)));
+  G = rv_track_psd(&t, TWO_PI * f, RV_KMH(kmh));
+  rvl_checkresult(L, "track_psd", f, G);
+  lua_pushnumber(L, G);
   return 1;
 }
 

@@ -18,6 +18,8 @@
 
 #define TWO_PI 6.283185307179586
 #define CHUNK 512                 /* samples between interrupt checks */
+#define RVL_PEAK_REL 0.15         /* a peak belongs to a mode this close (share of f) */
+#define RVL_PEAK_ABS 0.5          /* ... or this close, Hz */
 #define NUV 6                     /* five cached columns, then the label */
 
 enum { K_PSD, K_FRF };
@@ -226,15 +228,20 @@ static int s_tostring(lua_State *L) {
   return 1;
 }
 
+/* Names for the REPL's completion, as for vehicles: after ':' the methods;
+** after '.' the columns and fields, and the methods too (help(s.peaks)). */
 static int s_complete(lua_State *L) {
   sampled *s = lua_touserdata(L, 1);
   static const char *const fields[] = {"speed", "point", "x", "case", "label", "df", "n", "band",
                                        "track", "vehicle", NULL};
   const char *const *cols = s->kind == K_PSD ? psdcols : frfcols;
+  int methods_only = lua_type(L, 2) == LUA_TSTRING && strcmp(lua_tostring(L, 2), ":") == 0;
   lua_Integer k = 0;
   lua_newtable(L);
-  for (int i = 0; cols[i]; i++) { lua_pushstring(L, cols[i]); lua_rawseti(L, -2, ++k); }
-  for (int i = 0; fields[i]; i++) { lua_pushstring(L, fields[i]); lua_rawseti(L, -2, ++k); }
+  if (!methods_only) {
+    for (int i = 0; cols[i]; i++) { lua_pushstring(L, cols[i]); lua_rawseti(L, -2, ++k); }
+    for (int i = 0; fields[i]; i++) { lua_pushstring(L, fields[i]); lua_rawseti(L, -2, ++k); }
+  }
   luaL_getmetafield(L, 1, "__index");
   lua_getupvalue(L, -1, 1);
   lua_pushnil(L);
@@ -247,19 +254,12 @@ static int s_complete(lua_State *L) {
   return 1;
 }
 
-static double checkf(lua_State *L, int idx, const char *fn) {
-  double f = 0;
-  if (lua_type(L, idx) != LUA_TNUMBER || !(isfinite(f = lua_tonumber(L, idx)) && f >= 0)) {
-    const char *got = rvl_describe(L, idx);
-    luaL_error(L, "%s: expected a frequency in Hz, a finite number >= 0, got %s", fn, got);
-  }
-  return f;
-}
-
 /* s:at(f): Gc at f Hz, solved afresh (not interpolated) */
 static int s_at(lua_State *L) {
   sampled *s = checksampled(L, 1, K_PSD, "at");
-  lua_pushnumber(L, rv_response_psd(&s->r, TWO_PI * checkf(L, 2, "at")));
+  double f = rvl_checkfreq(L, 2, "at"), G = rv_response_psd(&s->r, TWO_PI * f);
+  rvl_checkresult(L, "at", f, G);
+  lua_pushnumber(L, G);
   return 1;
 }
 
@@ -267,9 +267,11 @@ static int s_at(lua_State *L) {
 static int h_at(lua_State *L) {
   sampled *s = checksampled(L, 1, K_FRF, "at");
   double complex H;
+  double f = rvl_checkfreq(L, 2, "at");
   rv_error e = {RV_OK, ""};
-  if (rv_frf_point(&s->r.m, TWO_PI * checkf(L, 2, "at"), s->r.V, s->r.x, &H, &e) != RV_OK)
+  if (rv_frf_point(&s->r.m, TWO_PI * f, s->r.V, s->r.x, &H, &e) != RV_OK)
     return rvl_coreerror(L, "at", &e);
+  rvl_checkresult(L, "at", f, cabs(H));
   lua_pushnumber(L, cabs(H));
   lua_pushnumber(L, carg(H));
   lua_pushnumber(L, creal(H));
@@ -277,15 +279,44 @@ static int h_at(lua_State *L) {
   return 4;
 }
 
-/* s:peaks(): the local maxima, refined, with the nearest mode */
+/* The mode a peak at f Hz belongs to: the nearest one within 15 % of its
+** frequency or 0.5 Hz, whichever is wider; -1 if none is that close (a
+** wheelbase-filter lobe at 30 Hz is no bogie mode's). */
+static int peakmode(const rv_modes *ms, double f) {
+  int best = -1;
+  double bestd = 0;
+  for (int i = 0; ms && i < ms->n; i++) {
+    double fm = ms->mode[i].f, d = fabs(f - fm);
+    if (d <= fmax(RVL_PEAK_REL * fm, RVL_PEAK_ABS) && (best < 0 || d < bestd)) {
+      best = i;
+      bestd = d;
+    }
+  }
+  return best;
+}
+
+/* s:peaks{min =}: the local maxima, refined, with the mode each belongs to;
+** min drops those below min times the highest. */
 static int s_peaks(lua_State *L) {
+  static const char *const allowed[] = {"min", NULL};
   sampled *s = checksampled(L, 1, K_PSD, "peaks");
-  rv_modes *ms = lua_newuserdatauv(L, sizeof *ms, 0);     /* 4 kB: not on the C stack */
-  double *om = lua_newuserdatauv(L, s->n * sizeof(double) + 1, 0);
+  rv_modes *ms;
+  double *om, min = 0, top = 0;
   rv_peak *pk;
   size_t np = 0;
+  lua_Integer k = 0;
   rv_error e = {RV_OK, ""};
-  const rv_modes *msp = ms;
+  const rv_modes *msp;
+  if (rvl_checkopts(L, 2, "peaks", "s:peaks{min = 1e-3}", allowed, NULL)) {
+    lua_getfield(L, 2, "min");
+    if (!lua_isnil(L, -1) &&
+        (lua_type(L, -1) != LUA_TNUMBER || !((min = lua_tonumber(L, -1)) >= 0 && min <= 1)))
+      rvl_opterror(L, "peaks", "min", "a number in [0, 1] (a share of the highest peak)", -1);
+    lua_pop(L, 1);
+  }
+  ms = lua_newuserdatauv(L, sizeof *ms, 0);      /* 4 kB: not on the C stack */
+  om = lua_newuserdatauv(L, s->n * sizeof(double) + 1, 0);
+  msp = ms;
   if (rv_modes_compute(&s->r.m, ms, &e) != RV_OK) msp = NULL;   /* peaks without names */
   for (size_t i = 0; i < s->n; i++) om[i] = TWO_PI * s->data[i];
   if (rv_response_peaks(&s->r, msp, om, s->data + s->n, s->n, NULL, 0, &np, &e) != RV_OK)
@@ -293,16 +324,21 @@ static int s_peaks(lua_State *L) {
   pk = lua_newuserdatauv(L, (np ? np : 1) * sizeof *pk, 0);
   if (rv_response_peaks(&s->r, msp, om, s->data + s->n, s->n, pk, np, &np, &e) != RV_OK)
     return rvl_coreerror(L, "peaks", &e);
+  for (size_t i = 0; i < np; i++)
+    if (pk[i].psd > top) top = pk[i].psd;
   lua_createtable(L, (int)np, 0);
   for (size_t i = 0; i < np; i++) {
-    lua_createtable(L, 0, 5);
-    lua_pushnumber(L, pk[i].omega / TWO_PI); lua_setfield(L, -2, "f");
-    lua_pushnumber(L, pk[i].psd);            lua_setfield(L, -2, "psd");
-    if (msp && pk[i].mode >= 0 && pk[i].mode < msp->n) {
-      lua_pushstring(L, msp->mode[pk[i].mode].name); lua_setfield(L, -2, "mode");
-      lua_pushnumber(L, msp->mode[pk[i].mode].f);    lua_setfield(L, -2, "mode_f");
+    double f = pk[i].omega / TWO_PI;
+    int md = peakmode(msp, f);
+    if (min > 0 && pk[i].psd < min * top) continue;
+    lua_createtable(L, 0, 4);
+    lua_pushnumber(L, f);          lua_setfield(L, -2, "f");
+    lua_pushnumber(L, pk[i].psd);  lua_setfield(L, -2, "psd");
+    if (md >= 0) {
+      lua_pushstring(L, msp->mode[md].name); lua_setfield(L, -2, "mode");
+      lua_pushnumber(L, msp->mode[md].f);    lua_setfield(L, -2, "mode_f");
     }
-    lua_rawseti(L, -2, (lua_Integer)i + 1);
+    lua_rawseti(L, -2, ++k);
   }
   rvl_settype(L, -1, "peaks");
   return 1;
@@ -334,7 +370,6 @@ static void addnum(luaL_Buffer *b, double v) {
 
 static int csv(lua_State *L, int kind) {
   sampled *s = checksampled(L, 1, kind, "csv");
-  const char *path;
   const char *const *cols = kind == K_PSD ? psdcols : frfcols;
   luaL_Buffer b;
   size_t len;
@@ -343,7 +378,6 @@ static int csv(lua_State *L, int kind) {
     const char *got = rvl_describe(L, 2);
     return luaL_error(L, "csv: expected a file name, e.g. s:csv(\"out.csv\"), got %s", got);
   }
-  path = lua_tostring(L, 2);
   luaL_buffinit(L, &b);
   luaL_addstring(&b, kind == K_PSD ? "f_Hz,psd\n" : "f_Hz,re,im,mag,phase_rad\n");
   for (size_t i = 0; i < s->n; i++) {
@@ -355,7 +389,7 @@ static int csv(lua_State *L, int kind) {
   }
   luaL_pushresult(&b);
   data = lua_tolstring(L, -1, &len);
-  rvl_writefile(L, "csv", path, data, len);
+  rvl_writefile(L, "csv", 2, data, len);
   lua_settop(L, 1);
   return 1;
 }
@@ -372,11 +406,13 @@ static void newtype(lua_State *L, const char *name, const luaL_Reg *methods) {
   luaL_setfuncs(L, meta, 0);
   lua_newtable(L);
   luaL_setfuncs(L, methods, 0);
+  lua_pushvalue(L, -1);
+  lua_rotate(L, -3, 1);               /* methods, metatable, methods */
   lua_pushcclosure(L, s_index, 1);
   lua_setfield(L, -2, "__index");
   lua_pushstring(L, name);
   lua_setfield(L, -2, "__metatable");
-  lua_pop(L, 1);
+  lua_pop(L, 1);                      /* leaves the method table */
 }
 
 void rvl_spectrum_register(lua_State *L) {
@@ -386,7 +422,10 @@ void rvl_spectrum_register(lua_State *L) {
   };
   static const luaL_Reg hmethods[] = {{"at", h_at}, {"csv", h_csv}, {NULL, NULL}};
   static const luaL_Reg vmethods[] = {{"psd", v_psd}, {"frf", v_frf}, {NULL, NULL}};
+  /* the method tables, for help(s.peaks) (the module table is at -1) */
   newtype(L, RVL_SPECTRUM, smethods);
+  lua_setfield(L, -2, "_spectrum_methods");
   newtype(L, RVL_FRF, hmethods);
+  lua_setfield(L, -2, "_frf_methods");
   rvl_vehicle_addmethods(L, vmethods);
 }

@@ -21,7 +21,14 @@
 
 #define MAXAXES 32
 #define MAXAXIS 100000          /* values on one axis */
-#define MAXRESULTS 4000000      /* numbers in one result (about 100 MB at most) */
+/* Numbers in one result: 32 MB of C buffers, then as many again twice over
+** in the result's Lua tables (16 bytes a number), both alive while the
+** result is built: about 100 MB at most. */
+#define MAXRESULTS 4000000
+/* Combinations of the swept parameters: each one builds and prepares a
+** model (about 0.8 ms: 100000 take a minute or two) and gets a t.combos[k]
+** table (some 100 bytes a swept name), whatever the number of results. */
+#define MAXCOMBOS 100000
 
 typedef struct axis {
   const char *name;             /* a key of the options table (anchored there) */
@@ -226,6 +233,8 @@ static void pushcombo(lua_State *L, const axis *ax, size_t na, size_t k) {
 static void comboerror(lua_State *L, const axis *ax, size_t na, size_t k, const rv_error *e) {
   luaL_Buffer b;
   luaL_buffinit(L, &b);
+  luaL_where(L, 1);                     /* file:line: as luaL_error gives */
+  luaL_addvalue(&b);
   luaL_addstring(&b, "sweep: the combination");
   for (size_t a = na; a-- > 0;) {
     size_t i = k % ax[a].n;
@@ -237,6 +246,27 @@ static void comboerror(lua_State *L, const axis *ax, size_t na, size_t k, const 
     luaL_addvalue(&b);
   }
   lua_pushfstring(L, " is not valid: %s", e->msg);
+  luaL_addvalue(&b);
+  luaL_pushresult(&b);
+  lua_error(L);
+}
+
+/* Raise "sweep: N combinations asked for (ktr 1000 x ctr 1000); at most ...". */
+static void toomany(lua_State *L, const axis *ax, size_t na, double ncd) {
+  luaL_Buffer b;
+  char num[64];
+  luaL_buffinit(L, &b);
+  luaL_where(L, 1);
+  luaL_addvalue(&b);
+  rvl_fmtnum(num, sizeof num, ncd);
+  lua_pushfstring(L, "sweep: %s combinations of the swept parameters asked for (", num);
+  luaL_addvalue(&b);
+  for (size_t a = 0; a < na; a++) {
+    lua_pushfstring(L, "%s%s %I", a ? " x " : "", ax[a].name, (LUAI_UACINT)ax[a].n);
+    luaL_addvalue(&b);
+  }
+  lua_pushfstring(L, "); at most %d, as each prepares a model (about 1 ms): sweep in parts",
+                  MAXCOMBOS);
   luaL_addvalue(&b);
   luaL_pushresult(&b);
   lua_error(L);
@@ -311,6 +341,7 @@ static int v_sweep(lua_State *L) {
   rv_track t;
   double *res[2] = {NULL, NULL};
   rv_prep **box;
+  rv_model *mbuf;
   progress pr;
   rv_error e = {RV_OK, ""};
 
@@ -335,13 +366,17 @@ static int v_sweep(lua_State *L) {
 
   /* the outer axes */
   na = orderaxes(L, 2, ax);
-  for (size_t a = 0; a < na; a++) {
-    if (!ax[a].iscase) rvl_checksettable(L, "sweep", ax[a].name);
-    lua_getfield(L, 2, ax[a].name);
-    ax[a].n = parseaxis(L, -1, ax[a].name, ax[a].iscase, 0, &ax[a].val);
-    lua_remove(L, -2);                       /* keep the values' buffer */
-    if (nc > MAXRESULTS / ax[a].n) return luaL_error(L, "sweep: too many combinations");
-    nc *= ax[a].n;
+  {
+    double ncd = 1;                          /* no overflow: at most 100000^32 */
+    for (size_t a = 0; a < na; a++) {
+      if (!ax[a].iscase) rvl_checksettable(L, "sweep", ax[a].name);
+      lua_getfield(L, 2, ax[a].name);
+      ax[a].n = parseaxis(L, -1, ax[a].name, ax[a].iscase, 0, &ax[a].val);
+      lua_remove(L, -2);                     /* keep the values' buffer */
+      ncd *= (double)ax[a].n;
+    }
+    if (ncd > MAXCOMBOS) toomany(L, ax, na, ncd);
+    for (size_t a = 0; a < na; a++) nc *= ax[a].n;
   }
   for (size_t a = 0; a < na; a++) {
     int fc = strcmp(ax[a].name, "fc") == 0 || strcmp(ax[a].name, "EI") == 0;
@@ -400,6 +435,7 @@ static int v_sweep(lua_State *L) {
   for (int w = 0; w < 2; w++)
     if (want[w]) res[w] = newvals(L, nc * ns * npts);
   box = rvl_newprepbox(L);
+  mbuf = lua_newuserdatauv(L, sizeof *mbuf, 0);   /* 1 kB, reused: not on the C stack */
   pr.t0 = now();
   pr.last = 0;
   pr.nc = nc;
@@ -407,7 +443,7 @@ static int v_sweep(lua_State *L) {
   pr.shown = 0;
   for (size_t k = 0; k < nc; k++) {
     rv_params p;
-    rv_model *m = lua_newuserdatauv(L, sizeof *m, 0);    /* 1 kB, freed by the GC */
+    rv_model *m = mbuf;
     rv_prep *pp;
     double x[RVL_MAXPOINTS];
     size_t off = k * ns * npts;
@@ -429,7 +465,6 @@ static int v_sweep(lua_State *L) {
       clearbar(&pr);
       rvl_coreerror(L, "sweep", &e);
     }
-    lua_pop(L, 1);
   }
   clearbar(&pr);
   rvl_freeprepbox(box);

@@ -130,6 +130,8 @@ int rvl_checkopts(lua_State *L, int idx, const char *fn, const char *example,
       luaL_Buffer b;
       const char *near = rvl_nearmiss(key, allowed, n);
       luaL_buffinit(L, &b);
+      luaL_where(L, 1);                 /* file:line: as luaL_error gives */
+      luaL_addvalue(&b);
       lua_pushfstring(L, "%s: unknown option '%s'", fn, key);
       luaL_addvalue(&b);
       if (near) {
@@ -161,7 +163,32 @@ int rvl_coreerror(lua_State *L, const char *fn, const rv_error *e) {
     return luaL_error(L, "interrupted!");
   }
   if (e->code == RV_ENOMEM) return luaL_error(L, "%s: not enough memory", fn);
-  return luaL_error(L, "%s: %s", fn, e->msg[0] ? e->msg : rv_strstatus(e->code));
+  {
+    /* core messages often name their part ("modes: ..."): not twice */
+    const char *msg = e->msg[0] ? e->msg : rv_strstatus(e->code);
+    size_t n = strlen(fn);
+    if (strncmp(msg, fn, n) == 0 && msg[n] == ':') return luaL_error(L, "%s", msg);
+    return luaL_error(L, "%s: %s", fn, msg);
+  }
+}
+
+double rvl_checkfreq(lua_State *L, int idx, const char *fn) {
+  double f = 0;
+  if (lua_type(L, idx) != LUA_TNUMBER ||
+      !(isfinite(f = lua_tonumber(L, idx)) && f >= 0 && f <= RVL_FEVAL_MAX)) {
+    const char *got = rvl_describe(L, idx);
+    luaL_error(L, "%s: expected a frequency in Hz, a finite number >= 0 and <= %s, got %s", fn,
+               rvl_pushnum(L, RVL_FEVAL_MAX), got);
+  }
+  return f;
+}
+
+void rvl_checkresult(lua_State *L, const char *fn, double f, double x) {
+  if (!isfinite(x)) {
+    char num[64];
+    rvl_fmtnum(num, sizeof num, f);
+    luaL_error(L, "%s: the result at %s Hz is not finite", fn, num);
+  }
 }
 
 void rvl_checkinterrupt(lua_State *L) {
@@ -182,14 +209,21 @@ void rvl_settype(lua_State *L, int idx, const char *kind) {
   lua_pop(L, 1);                        /* the types table */
 }
 
-void rvl_writefile(lua_State *L, const char *fn, const char *path,
-                   const char *data, size_t len) {
-  size_t plen = strlen(path);
+void rvl_writefile(lua_State *L, const char *fn, int pidx, const char *data, size_t len) {
+  size_t plen = 0;
+  const char *path = lua_tolstring(L, pidx, &plen);
   char *tmp;
   int fd, err = 0;
   FILE *f;
   mode_t mask;
+  pidx = lua_absindex(L, pidx);
+  if (path == NULL) luaL_error(L, "%s: expected a file name", fn);
   if (plen == 0) luaL_error(L, "%s: expected a file name, got \"\"", fn);
+  if (strlen(path) != plen) {
+    /* the system would stop at the NUL and write another file */
+    const char *got = rvl_describe(L, pidx);
+    luaL_error(L, "%s: expected a file name without NUL bytes (\\0), got %s", fn, got);
+  }
   {
     /* a device or a pipe (/dev/stdout, a fifo) is written in place: renaming
     ** over it would replace the device node, and atomicity means nothing there */

@@ -42,6 +42,17 @@ int rvl_opterror(lua_State *L, const char *fn, const char *opt,
 /* Raise "fn: <core message>", or "interrupted!" for RV_ECANCEL. */
 int rvl_coreerror(lua_State *L, const char *fn, const rv_error *e);
 
+/* Frequencies a single evaluation accepts (s:at, h:at, the filters,
+** track_psd): beyond 1 MHz the results underflow or turn into nan. */
+#define RVL_FEVAL_MAX 1e6
+
+/* The number at idx as a frequency in [0, RVL_FEVAL_MAX] Hz, or raise
+** "fn: expected a frequency in Hz ...". */
+double rvl_checkfreq(lua_State *L, int idx, const char *fn);
+
+/* Raise "fn: the result at f Hz is not finite" unless x is finite. */
+void rvl_checkresult(lua_State *L, const char *fn, double f, double x);
+
 /* Raise "interrupted!" (clearing the flag) if the host saw a SIGINT. */
 void rvl_checkinterrupt(lua_State *L);
 
@@ -49,11 +60,11 @@ void rvl_checkinterrupt(lua_State *L);
 ** "params", "peaks", "sweep"), if init.lua registered one. */
 void rvl_settype(lua_State *L, int idx, const char *kind);
 
-/* Write len bytes to path atomically (a temporary file beside it, then
-** rename); on any failure remove the temporary and raise an error naming
-** fn, the path and the system's reason. */
-void rvl_writefile(lua_State *L, const char *fn, const char *path,
-                   const char *data, size_t len);
+/* Write len bytes atomically (a temporary file beside it, then rename) to
+** the path, the string at pidx (one with a NUL byte inside is refused); on
+** any failure remove the temporary and raise an error naming fn, the path
+** and the system's reason. */
+void rvl_writefile(lua_State *L, const char *fn, int pidx, const char *data, size_t len);
 
 /* A userdata owning an rv_prep, freed by the GC even if an error unwinds
 ** the C code that made it.  Pushes the box; *slot is where to store. */

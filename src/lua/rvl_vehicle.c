@@ -67,9 +67,11 @@ const rv_modes *rvl_vehicle_modes(lua_State *L, rvl_vehicle *v, const char *fn) 
 rvl_vehicle *rvl_checkvehicle(lua_State *L, int idx, const char *fn) {
   rvl_vehicle *v = luaL_testudata(L, idx, RVL_VEHICLE);
   if (v == NULL) {
+    /* show the call as it is written: params and modes take no table */
+    int noargs = strcmp(fn, "params") == 0 || strcmp(fn, "modes") == 0;
     const char *got = rvl_describe(L, idx);
-    luaL_error(L, "%s: expected a vehicle as self (call it as v:%s{...}, with a colon), got %s",
-               fn, fn, got);
+    luaL_error(L, "%s: expected a vehicle as self (call it as v:%s%s, with a colon), got %s",
+               fn, fn, noargs ? "()" : "{...}", got);
   }
   return v;
 }
@@ -100,6 +102,8 @@ void rvl_checksettable(lua_State *L, const char *fn, const char *name) {
   luaL_Buffer b;
   if (info && info->kind != RV_PK_DERIVED) return;
   luaL_buffinit(L, &b);
+  luaL_where(L, 1);                     /* file:line: as luaL_error gives */
+  luaL_addvalue(&b);
   if (info) {
     lua_pushfstring(L, "%s: parameter '%s' (%s) is derived and read-only; settable: ",
                     fn, name, info->meaning);
@@ -325,6 +329,8 @@ static int v_index(lua_State *L) {
     cands[k++] = "case";
     near = rvl_nearmiss(key, cands, k);
     luaL_buffinit(L, &b);
+    luaL_where(L, 1);
+    luaL_addvalue(&b);
     lua_pushfstring(L, "vehicle: no parameter or method '%s'", key);
     luaL_addvalue(&b);
     if (near) {

@@ -279,9 +279,23 @@ static int push_chain(lua_State *L, const char *line, int sep) {
   return 1;
 }
 
+/* The names a constructor may set: railvib.settable when the binding has
+** it (derived read-only ones like kmc left out), else railvib.paramnames. */
+static void settable_names(lua_State *L, const context *cx) {
+  push_railvib(L, "settable");
+  if (lua_type(L, -1) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    push_railvib(L, "paramnames");
+  }
+  add_strings(L, cx, -1);
+  lua_pop(L, 1);
+  add(L, cx, "case", 4);
+}
+
 /* Keys of the table constructor opened at line[brace], from the name of
-** what it is passed to: vehicle{ and :copy{ take parameters, :method{
-** takes that method's options. */
+** what it is passed to: vehicle{, :copy{ and :set{ take the settable
+** parameters, :sweep{ those and its options, :method{ that method's
+** options. */
 static void constructor_keys(lua_State *L, const context *cx, int brace) {
   int i = skipspace_back(cx->line, brace - 1);
   if (i >= 0 && cx->line[i] == '(') i = skipspace_back(cx->line, i - 1);
@@ -291,14 +305,10 @@ static void constructor_keys(lua_State *L, const context *cx, int brace) {
   size_t n = (size_t)(i - j + 1);
   int method = j >= 1 && cx->line[j - 1] == ':';
   int params = (n == 7 && memcmp(name, "vehicle", 7) == 0) ||
-               (method && n == 4 && memcmp(name, "copy", 4) == 0);
+               (method && n == 4 && memcmp(name, "copy", 4) == 0) ||
+               (method && n == 3 && memcmp(name, "set", 3) == 0);
   int sweep = method && n == 5 && memcmp(name, "sweep", 5) == 0;
-  if (params || sweep) {
-    push_railvib(L, "paramnames");
-    add_strings(L, cx, -1);
-    lua_pop(L, 1);
-    add(L, cx, "case", 4);
-  }
+  if (params || sweep) settable_names(L, cx);
   if (!method || params) return;
   push_railvib(L, "options");
   if (lua_type(L, -1) == LUA_TTABLE) {

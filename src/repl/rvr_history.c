@@ -1,15 +1,22 @@
 /*
 ** rvr_history.c -- persistent history (see rvr_history.h).
-** The file is readline's plain format, one entry per line.  Lines are
-** written by hand with O_APPEND (one write per line) rather than with
-** append_history, which needs the file to exist and says little on
-** failure; reading and trimming use readline's own functions.
+**
+** The file is readline's format with timestamps: each entry is a line
+** "#<seconds>" followed by the entry's lines, which is how readline (and
+** bash) keep entries that hold newlines; read_history joins them back when
+** history_write_timestamps is set and the file starts with a timestamp.
+** Entries are written by hand with O_APPEND (one write per entry) rather
+** than with append_history, which needs the file to exist and says little
+** on failure.  Trimming is ours too: history_truncate_file counts lines,
+** not entries, and could cut a statement in two.
 */
+#include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <readline/readline.h>
@@ -20,7 +27,7 @@
 #include "rvr_run.h"
 
 static char *histfile = NULL;   /* NULL: in memory only */
-static int added = 0;           /* lines appended since the last trim */
+static int added = 0;           /* entries appended since the last trim */
 
 static void complain(const char *what) {
   char buf[512];
@@ -31,18 +38,111 @@ static void complain(const char *what) {
   histfile = NULL;
 }
 
+/* A timestamp line "#<digits>" starts at s. */
+static int stamp_at(const char *s, const char *end) {
+  return end - s >= 2 && s[0] == '#' && isdigit((unsigned char)s[1]);
+}
+
+/* Write n bytes to fd; 0 on success. */
+static int write_all(int fd, const char *p, size_t n) {
+  while (n > 0) {
+    ssize_t w = write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return -1;
+    }
+    p += w;
+    n -= (size_t)w;
+  }
+  return 0;
+}
+
+/* Read the whole file into a buffer from malloc; NULL on failure. */
+static char *slurp(size_t *len) {
+  FILE *f = fopen(histfile, "rb");
+  if (f == NULL) return NULL;
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  while (buf != NULL) {
+    n += fread(buf + n, 1, cap - n, f);
+    if (n < cap) break;
+    char *nb = realloc(buf, cap *= 2);
+    if (nb == NULL) { free(buf); buf = NULL; }
+    else buf = nb;
+  }
+  int bad = ferror(f);
+  fclose(f);
+  if (bad) { free(buf); return NULL; }
+  *len = n;
+  return buf;
+}
+
+/* Keep the newest RVR_HISTORY_MAX entries of the file, cut at entry
+** boundaries.  A file without timestamps (one entry per line, as earlier
+** versions wrote) is rewritten with them.  The new file replaces the old
+** by rename, so a failure leaves the old one whole. */
+static void trim(void) {
+  size_t len;
+  char *buf = slurp(&len);
+  if (buf == NULL) { complain("cannot read"); return; }
+  const char *end = buf + len;
+  int stamped = stamp_at(buf, end);
+  size_t entries = 0;
+  for (const char *p = buf; p < end; ) {       /* count the entries */
+    const char *nl = memchr(p, '\n', (size_t)(end - p));
+    const char *next = nl ? nl + 1 : end;
+    if (stamped ? stamp_at(p, end) : next - p > 1) entries++;
+    p = next;
+  }
+  if ((stamped || entries == 0) && entries <= RVR_HISTORY_MAX) { free(buf); return; }
+  size_t skip = entries > RVR_HISTORY_MAX ? entries - RVR_HISTORY_MAX : 0;
+  size_t tlen = strlen(histfile) + 32;
+  char *tmp = malloc(tlen);
+  if (tmp == NULL) { free(buf); return; }
+  snprintf(tmp, tlen, "%s.%ld.tmp", histfile, (long)getpid());
+  int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  int bad = fd < 0;
+  char stamp[32];
+  int slen = snprintf(stamp, sizeof stamp, "#%lld\n", (long long)time(NULL));
+  size_t k = 0;
+  for (const char *p = buf; p < end && !bad; ) {
+    const char *nl = memchr(p, '\n', (size_t)(end - p));
+    const char *next = nl ? nl + 1 : end;
+    int starts = stamped ? stamp_at(p, end) : next - p > 1;
+    if (starts) k++;
+    if (k > skip && (stamped || starts)) {
+      if (!stamped) bad = write_all(fd, stamp, (size_t)slen) != 0;
+      if (!bad) bad = write_all(fd, p, (size_t)(next - p)) != 0;
+      if (!bad && nl == NULL) bad = write_all(fd, "\n", 1) != 0;
+    }
+    p = next;
+  }
+  int e = errno;
+  if (fd >= 0 && close(fd) != 0 && !bad) { bad = 1; e = errno; }
+  if (!bad && rename(tmp, histfile) != 0) { bad = 1; e = errno; }
+  if (bad) {
+    unlink(tmp);
+    errno = e;
+    complain("cannot rewrite");
+  }
+  free(tmp);
+  free(buf);
+}
+
 void rvr_history_open(void) {
   using_history();
   stifle_history(RVR_HISTORY_MAX);
+  history_write_timestamps = 1;     /* read_history joins multi-line entries */
   histfile = rvr_path_history();
   if (histfile == NULL) return;
   if (rvr_path_mkparents(histfile) != 0) { complain("cannot create its folder"); return; }
   int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
   if (fd < 0) { complain("cannot open"); return; }
   close(fd);
+  trim();
+  if (histfile == NULL) return;
   int r = read_history(histfile);
   if (r != 0) { errno = r; complain("cannot read"); return; }
-  history_truncate_file(histfile, RVR_HISTORY_MAX);
 }
 
 static int blank(const char *s) {
@@ -51,38 +151,43 @@ static int blank(const char *s) {
   return 1;
 }
 
-/* Append one entry; a pasted block with newlines is kept on one line of
-** the file, since the format has one entry per line. */
-static void append_line(const char *line) {
-  size_t n = strlen(line);
-  char *buf = malloc(n + 1);
+/* Append one entry, its timestamp line first, in one write so that
+** sessions sharing the file do not interleave. */
+static void append_entry(const char *entry) {
+  char stamp[32];
+  int slen = snprintf(stamp, sizeof stamp, "#%lld\n", (long long)time(NULL));
+  size_t n = strlen(entry), total = (size_t)slen + n + 1;
+  char *buf = malloc(total);
   if (buf == NULL) return;
-  for (size_t i = 0; i < n; i++) buf[i] = (line[i] == '\n') ? ' ' : line[i];
-  buf[n] = '\n';
+  memcpy(buf, stamp, (size_t)slen);
+  memcpy(buf + slen, entry, n);
+  for (size_t i = (size_t)slen; i < total - 1; i++)   /* \r would end a line */
+    if (buf[i] == '\r') buf[i] = ' ';
+  buf[total - 1] = '\n';
   int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
   if (fd < 0) { free(buf); complain("cannot open"); return; }
-  ssize_t w = write(fd, buf, n + 1);
+  ssize_t w = write(fd, buf, total);
   int e = errno;
   close(fd);
   free(buf);
-  if (w != (ssize_t)(n + 1)) { errno = (w < 0) ? e : EIO; complain("cannot write"); return; }
+  if (w != (ssize_t)total) { errno = (w < 0) ? e : EIO; complain("cannot write"); return; }
   if (++added >= RVR_HISTORY_MAX / 10) {   /* keep the file bounded */
-    history_truncate_file(histfile, RVR_HISTORY_MAX);
+    trim();
     added = 0;
   }
 }
 
-void rvr_history_add(const char *line) {
-  if (line == NULL || blank(line)) return;
+void rvr_history_add(const char *statement) {
+  if (statement == NULL || blank(statement)) return;
   HIST_ENTRY *last = history_get(history_base + history_length - 1);
-  if (last != NULL && last->line != NULL && strcmp(last->line, line) == 0)
+  if (last != NULL && last->line != NULL && strcmp(last->line, statement) == 0)
     return;
-  add_history(line);
-  if (histfile != NULL) append_line(line);
+  add_history(statement);
+  if (histfile != NULL) append_entry(statement);
 }
 
 void rvr_history_close(void) {
-  if (histfile != NULL) history_truncate_file(histfile, RVR_HISTORY_MAX);
+  if (histfile != NULL) trim();
   free(histfile);
   histfile = NULL;
 }

@@ -196,7 +196,6 @@ static int pushline(lua_State *L, int firstline) {
                        : plain_getline(prompt, &line);
   lua_pop(L, 1);                  /* prompt */
   if (r != GOT_LINE) return r;
-  if (use_readline) rvr_history_add(line);
   lua_pushstring(L, line);
   free(line);
   return GOT_LINE;
@@ -253,6 +252,8 @@ static int loadline(lua_State *L) {
     if (status != LUA_OK) status = multiline(L);
     if (status == STATUS_END) return STATUS_END;
     if (status == STATUS_DROP) continue;
+    /* one history entry per statement, as lua.c: Up recalls it whole */
+    if (use_readline) rvr_history_add(lua_tostring(L, 1));
     lua_remove(L, 1);             /* the text */
     return status;
   }

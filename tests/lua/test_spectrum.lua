@@ -163,7 +163,7 @@ T.err(function() return v:psd{speed = 200, at = {"middle", "bogie1"}} end, "(one
       "psd: one point only")
 T.err(function() return v:rms{speed = 200, at = {}} end, "rms: option 'at'", "rms: empty list")
 T.err(function() return v:rms{speed = 200, at = {"middle", "x"}} end, "in the list", "rms: bad point in a list")
-T.err(function() return s:at(-1) end, "at: expected a frequency in Hz, a finite number >= 0, got -1", "s:at(-1)")
+T.err(function() return s:at(-1) end, "at: expected a frequency in Hz, a finite number >= 0 and <= 1000000, got -1", "s:at(-1)")
 T.err(function() return s:at("x") end, "at: expected a frequency", "s:at('x')")
 T.err(function() return s.at(5) end, "at: expected a spectrum as self", "s.at wrong self")
 T.err(function() return s.peaks(v) end, "peaks: expected a spectrum as self", "peaks on a vehicle")
