@@ -85,6 +85,9 @@ $(TESTBIN): $(TEST_OBJ) $(CORELIB)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $(TEST_OBJ) $(CORELIB) $(CMOCKA_LIBS) $(LIBS)
 
 $(BUILD)/tests/core/%.o: ALL_CFLAGS += $(CMOCKA_CFLAGS)
+# The per-frequency solve: complex products and quotients without C's
+# inf/NaN recovery, which costs a third of its time (see src/core/rv_frf.c).
+$(BUILD)/src/core/rv_frf.o: ALL_CFLAGS += -fcx-limited-range
 
 $(BENCHBIN): $(BUILD)/tests/bench/bench.o $(CORELIB)
 	$(say) LINK $@

@@ -53,7 +53,11 @@ rv_status rv_frf_solve(const rv_model *m, double omega, double V,
 ** each bogie block of D is diagonal (K45 = C45 = K67 = C67 = 0), so D
 ** reduces exactly to a 3x3 Schur complement on the carbody coordinates.
 ** That makes the per-frequency work of a grid a few dozen operations
-** instead of a 7x7 LU (see tests/bench: the ratio is measured there). */
+** instead of a 7x7 LU (see tests/bench: the ratio is measured there).
+** This file is compiled with -fcx-limited-range (Makefile): the textbook
+** complex product and quotient, without C's inf/NaN recovery.  Entries of D
+** are finite for a built model, and the determinant and every result are
+** checked for finiteness, so nothing can slip through. */
 static rv_status singular(double omega, rv_error *e) {
   return rv_seterr(e, RV_ENUMERIC, "frf: the dynamic stiffness is singular at %g Hz",
                    omega / (2 * RV_PI));
@@ -105,8 +109,10 @@ rv_status rv_frf_wheels(const rv_model *m, double omega, double complex Qc[4][3]
     A[2][1] = S[0][1] * S[2][0] - S[0][0] * S[2][1];
     A[2][2] = S[0][0] * S[1][1] - S[0][1] * S[1][0];
     for (int w = 0; w < 4; w++)
-      for (int i = 0; i < 3; i++)
+      for (int i = 0; i < 3; i++) {
         Qc[w][i] = (A[i][0] * r[0][w] + A[i][1] * r[1][w] + A[i][2] * r[2][w]) * inv;
+        if (!rv_finite(creal(Qc[w][i])) || !rv_finite(cimag(Qc[w][i]))) return singular(omega, e);
+      }
   }
   return RV_OK;
 }

@@ -36,7 +36,7 @@
 
 typedef struct ptcache {
   double x;
-  double *c;              /* [node][NCOEF] */
+  double *c;              /* [NCOEF][node]: each coefficient contiguous */
 } ptcache;
 
 typedef struct level {
@@ -246,9 +246,9 @@ static const double *point_coef(const rv_prep *pp, level *l, double x, unsigned 
   }
   *pinned |= 1u << slot;
   pc->x = x;
-  for (size_t k = 0; k < l->nnode; k++) {
+  for (size_t k = 0, n = l->nnode; k < n; k++) {
     const double complex *q = l->qc + 12 * k;
-    double w2 = l->om[k] * l->om[k], *c = pc->c + NCOEF * k;
+    double w2 = l->om[k] * l->om[k], *c = pc->c + k;
     double complex P[4], a1, a2, a3, a4;
     for (int j = 0; j < 4; j++)
       P[j] = -w2 * (q[3 * j] + d * q[3 * j + 1] + X * q[3 * j + 2]);
@@ -258,31 +258,38 @@ static const double *point_coef(const rv_prep *pp, level *l, double x, unsigned 
     a4 = P[1] * conj(P[2]);
     c[0] = 0;
     for (int j = 0; j < 4; j++) c[0] += creal(P[j] * conj(P[j]));
-    c[1] = creal(a1); c[2] = cimag(a1);
-    c[3] = creal(a2); c[4] = cimag(a2);
-    c[5] = creal(a3); c[6] = cimag(a3);
-    c[7] = creal(a4); c[8] = cimag(a4);
+    c[1 * n] = creal(a1); c[2 * n] = cimag(a1);
+    c[3 * n] = creal(a2); c[4 * n] = cimag(a2);
+    c[5 * n] = creal(a3); c[6 * n] = cimag(a3);
+    c[7 * n] = creal(a4); c[8 * n] = cimag(a4);
   }
   return pc->c;
 }
 
 /* The inner loop: one speed, up to NPTCACHE points, sums of G |H|^2 and of
-** G |Hab H|^2 over the nodes. */
+** G |Hab H|^2 over the nodes.  Written panel by panel over arrays of NGL
+** lanes, each lane with its own partial sums, so that the compiler can
+** vectorise it without reassociating floating-point sums. */
 static void accumulate(const rv_prep *pp, const level *l, double V, const rv_track *t,
                        size_t npts, const double *const *coef, double *srms, double *snmv) {
   double Tab = 2 * pp->m.p.ab / V, Tac = 2 * pp->m.p.ac / V;
-  double complex uab[NGL], uac[NGL], rab, rac, zab = 0, zac = 0;
+  double uab_r[NGL], uab_i[NGL], uac_r[NGL], uac_i[NGL];
+  double complex rab, rac, zab = 0, zac = 0;
   double gA = t->A * t->Oc * t->Oc * V * V * V, vc2 = V * t->Oc * V * t->Oc;
   double vr2 = V * t->Or * V * t->Or;
+  double accr[NPTCACHE][NGL] = {{0}}, accn[NPTCACHE][NGL] = {{0}};
+  size_t n = l->nnode;
   for (int i = 0; i < NGL; i++) {
     double dw = 0.5 * l->h * pp->xg[i];
-    uab[i] = cexp(I * dw * Tab);
-    uac[i] = cexp(I * dw * Tac);
+    uab_r[i] = cos(dw * Tab); uab_i[i] = sin(dw * Tab);
+    uac_r[i] = cos(dw * Tac); uac_i[i] = sin(dw * Tac);
   }
   rab = cexp(I * l->h * Tab);
   rac = cexp(I * l->h * Tac);
-  for (size_t j = 0; j < npts; j++) srms[j] = snmv[j] = 0;
   for (size_t p = 0; p < l->npan; p++) {
+    double r1[NGL], i1[NGL], r2[NGL], i2[NGL], r3[NGL], i3[NGL], r4[NGL], i4[NGL];
+    double wg[NGL], wn[NGL], ar, ai, br, bi;
+    size_t k0 = p * NGL;
     if (p % RESYNC == 0) {
       double c = pp->wa + ((double)p + 0.5) * l->h;
       zab = cexp(I * c * Tab);
@@ -291,25 +298,38 @@ static void accumulate(const rv_prep *pp, const level *l, double V, const rv_tra
       zab *= rab;
       zac *= rac;
     }
+    ar = creal(zab); ai = cimag(zab); br = creal(zac); bi = cimag(zac);
+    /* the four phase factors at the panel's nodes, in real arithmetic */
     for (int i = 0; i < NGL; i++) {
-      /* real arithmetic: C's complex product checks for NaN on every call */
-      size_t k = p * NGL + (size_t)i;
-      double ar = creal(zab), ai = cimag(zab), br = creal(zac), bi = cimag(zac);
-      double ur = creal(uab[i]), ui = cimag(uab[i]), vr = creal(uac[i]), vi = cimag(uac[i]);
-      double r1 = ar * ur - ai * ui, i1 = ar * ui + ai * ur;
-      double r2 = br * vr - bi * vi, i2 = br * vi + bi * vr;
-      double r3 = r2 * r1 - i2 * i1, i3 = r2 * i1 + i2 * r1;
-      double r4 = r2 * r1 + i2 * i1, i4 = i2 * r1 - r2 * i1;
-      double w2 = l->om[k] * l->om[k];
-      double wg = l->wq[k] * gA / ((w2 + vc2) * (w2 + vr2));
-      double wn = wg * l->hab2[k];
-      for (size_t j = 0; j < npts; j++) {
-        const double *c = coef[j] + NCOEF * k;
-        double h2 = c[0] + 2 * (c[1] * r1 - c[2] * i1 + c[3] * r2 - c[4] * i2 +
-                                c[5] * r3 - c[6] * i3 + c[7] * r4 - c[8] * i4);
-        srms[j] += wg * h2;
-        snmv[j] += wn * h2;
+      double w2 = l->om[k0 + i] * l->om[k0 + i];
+      r1[i] = ar * uab_r[i] - ai * uab_i[i];
+      i1[i] = ar * uab_i[i] + ai * uab_r[i];
+      r2[i] = br * uac_r[i] - bi * uac_i[i];
+      i2[i] = br * uac_i[i] + bi * uac_r[i];
+      r3[i] = r2[i] * r1[i] - i2[i] * i1[i];
+      i3[i] = r2[i] * i1[i] + i2[i] * r1[i];
+      r4[i] = r2[i] * r1[i] + i2[i] * i1[i];
+      i4[i] = i2[i] * r1[i] - r2[i] * i1[i];
+      wg[i] = l->wq[k0 + i] * gA / ((w2 + vc2) * (w2 + vr2));
+      wn[i] = wg[i] * l->hab2[k0 + i];
+    }
+    for (size_t j = 0; j < npts; j++) {
+      const double *c = coef[j] + k0;
+      for (int i = 0; i < NGL; i++) {
+        double h2 = c[i] + 2 * (c[n + i] * r1[i] - c[2 * n + i] * i1[i] +
+                                c[3 * n + i] * r2[i] - c[4 * n + i] * i2[i] +
+                                c[5 * n + i] * r3[i] - c[6 * n + i] * i3[i] +
+                                c[7 * n + i] * r4[i] - c[8 * n + i] * i4[i]);
+        accr[j][i] += wg[i] * h2;
+        accn[j][i] += wn[i] * h2;
       }
+    }
+  }
+  for (size_t j = 0; j < npts; j++) {
+    srms[j] = snmv[j] = 0;
+    for (int i = 0; i < NGL; i++) {
+      srms[j] += accr[j][i];
+      snmv[j] += accn[j][i];
     }
   }
 }
