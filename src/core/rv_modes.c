@@ -89,18 +89,13 @@ static double mac(const rv_model *m, const double *u, const double complex *d) {
   return nu > 0 && nd > 0 ? creal(c * conj(c)) / (nu * nd) : 0;
 }
 
-static void fill_mode(const rv_model *m, const rv_modes *ms, rv_mode *md,
-                      double complex s, const gsl_vector_complex_view col) {
+/* Normalise a shape (largest entry 1), share out its kinetic energy, match
+** the undamped mode it resembles most, and name it. */
+static void finish_mode(const rv_model *m, const rv_modes *ms, rv_mode *md) {
   double complex big = 0;
   double tot = 0, best = -1;
-  md->s = s;
-  md->f = cabs(s) / (2 * RV_PI);
-  md->zeta = cabs(s) > 0 ? -creal(s) / cabs(s) : 0;
-  for (int i = 0; i < N; i++) {
-    gsl_complex z = gsl_vector_complex_get(&col.vector, i);
-    md->shape[i] = GSL_REAL(z) + I * GSL_IMAG(z);
+  for (int i = 0; i < N; i++)
     if (cabs(md->shape[i]) > cabs(big)) big = md->shape[i];
-  }
   for (int i = 0; i < N; i++) {
     if (big != 0) md->shape[i] /= big;
     md->energy[i] = m->M[i] * creal(md->shape[i] * conj(md->shape[i]));
@@ -112,6 +107,50 @@ static void fill_mode(const rv_model *m, const rv_modes *ms, rv_mode *md,
     if (c > best) { best = c; md->f_undamped = ms->f_undamped[k]; }
   }
   name_mode(md);
+}
+
+static void fill_mode(const rv_model *m, const rv_modes *ms, rv_mode *md,
+                      double complex s, const gsl_vector_complex_view col) {
+  md->s = s;
+  md->f = cabs(s) / (2 * RV_PI);
+  md->zeta = cabs(s) > 0 ? -creal(s) / cabs(s) : 0;
+  for (int i = 0; i < N; i++) {
+    gsl_complex z = gsl_vector_complex_get(&col.vector, i);
+    md->shape[i] = GSL_REAL(z) + I * GSL_IMAG(z);
+  }
+  finish_mode(m, ms, md);
+}
+
+/* Two modes with one eigenvalue span a plane in which any basis is a pair
+** of modes; the solver returns an arbitrary one (in the case "none" the two
+** bogies pitch at one frequency, and mixtures of them come out).  Choose
+** the basis localised on the two coordinates the pair moves most: each new
+** shape is the combination that leaves one of them still. */
+static void localise_pair(const rv_model *m, const rv_modes *ms, rv_mode *a, rv_mode *b) {
+  double complex pa[N], pb[N];
+  double e[N];
+  int i1 = -1, i2 = -1;
+  for (int i = 0; i < N; i++) {
+    pa[i] = a->shape[i];
+    pb[i] = b->shape[i];
+    e[i] = a->energy[i] + b->energy[i];
+    if (i1 < 0 || e[i] > e[i1]) { i2 = i1; i1 = i; }
+    else if (i2 < 0 || e[i] > e[i2]) i2 = i;
+  }
+  if (i2 < i1) { int t = i1; i1 = i2; i2 = t; }      /* a moves the first coordinate */
+  for (int i = 0; i < N; i++) {
+    a->shape[i] = pa[i] * pb[i2] - pb[i] * pa[i2];     /* still at i2 */
+    b->shape[i] = pa[i] * pb[i1] - pb[i] * pa[i1];     /* still at i1 */
+  }
+  {
+    double na = 0, nb = 0;
+    for (int i = 0; i < N; i++) { na += cabs(a->shape[i]); nb += cabs(b->shape[i]); }
+    if (!(na > 1e-9) || !(nb > 1e-9)) {              /* not separable that way */
+      for (int i = 0; i < N; i++) { a->shape[i] = pa[i]; b->shape[i] = pb[i]; }
+    }
+  }
+  finish_mode(m, ms, a);
+  finish_mode(m, ms, b);
 }
 
 static int by_f(const void *a, const void *b) {
@@ -159,6 +198,11 @@ rv_status rv_modes_compute(const rv_model *m, rv_modes *out, rv_error *e) {
               gsl_matrix_complex_subcolumn(evec, k, 0, N));
   }
   qsort(out->mode, (size_t)out->n, sizeof out->mode[0], by_f);
+  for (int k = 0; k + 1 < out->n; k++)
+    if (cabs(out->mode[k].s - out->mode[k + 1].s) <= 1e-8 * cabs(out->mode[k].s)) {
+      localise_pair(m, out, &out->mode[k], &out->mode[k + 1]);
+      k++;
+    }
   st = RV_OK;
 done:
   gsl_eigen_nonsymmv_free(ws);

@@ -43,6 +43,65 @@ rv_status rv_response_psd_grid(const rv_response *r, const double *omega, size_t
   return RV_OK;
 }
 
+/* For symmetric M, C, K the receptance is sum_k phi_k phi_k^T / (a_k (s - s_k))
+** over all 2n eigenvalues, a_k = phi_k^T (C + 2 s_k M) phi_k (no conjugate). */
+static double complex term(const rv_model *m, const double complex *phi, double complex s,
+                           const double complex *B, double complex u, double omega) {
+  double complex a = 0, pb = 0;
+  for (int i = 0; i < RV_NDOF; i++) {
+    double complex Cphi = 0;
+    for (int j = 0; j < RV_NDOF; j++) Cphi += m->C[i][j] * phi[j];
+    a += phi[i] * (Cphi + 2 * s * m->M[i] * phi[i]);
+    pb += phi[i] * B[i];
+  }
+  return a != 0 ? u * pb / (a * (I * omega - s)) : 0;
+}
+
+rv_status rv_response_modal(const rv_response *r, const rv_modes *ms, double omega,
+                            double complex *contrib, rv_error *e) {
+  double complex B[RV_NDOF];
+  double d = r->m.p.lc / 2 - r->x, X = rv_model_X(&r->m, r->x);
+  rv_model_input(&r->m, omega, r->V, B);
+  for (int k = 0; k < ms->n; k++) {
+    const rv_mode *md = &ms->mode[k];
+    double complex phi[RV_NDOF], u, c;
+    for (int i = 0; i < RV_NDOF; i++) phi[i] = md->shape[i];
+    u = phi[RV_ZC] + d * phi[RV_THC] + X * phi[RV_TC];
+    c = term(&r->m, phi, md->s, B, u, omega);
+    if (cimag(md->s) != 0) {                 /* and its conjugate partner */
+      for (int i = 0; i < RV_NDOF; i++) phi[i] = conj(phi[i]);
+      c += term(&r->m, phi, conj(md->s), B, conj(u), omega);
+    }
+    if (!rv_finite(creal(c)) || !rv_finite(cimag(c)))
+      return rv_seterr(e, RV_ENUMERIC, "modal: the contribution of mode %d is not finite", k + 1);
+    contrib[k] = c;
+  }
+  return RV_OK;
+}
+
+/* The mode a peak at omega belongs to: the nearest in frequency among the
+** modes that reach the point at all (an uncoupled mode, such as bogie
+** pitch without a rod, cannot make a carbody peak); among modes of almost
+** that frequency (the two bogies' bounce or pitch, hundredths of a hertz
+** apart), the one contributing most to the response at the point, which
+** frequency alone cannot tell. */
+static int belongs(const rv_response *r, const rv_modes *ms, double omega) {
+  double complex c[2 * RV_NDOF];
+  double f = omega / (2 * RV_PI), cmax = 0, dmin = INFINITY;
+  int best = -1;
+  if (ms == NULL) return -1;
+  if (rv_response_modal(r, ms, omega, c, NULL) != RV_OK) return rv_modes_nearest(ms, f);
+  for (int k = 0; k < ms->n; k++)
+    if (cabs(c[k]) > cmax) cmax = cabs(c[k]);
+  for (int k = 0; k < ms->n; k++)
+    if (cabs(c[k]) > 1e-9 * cmax && fabs(ms->mode[k].f - f) < dmin) dmin = fabs(ms->mode[k].f - f);
+  for (int k = 0; k < ms->n; k++)
+    if (cabs(c[k]) > 1e-9 * cmax && fabs(ms->mode[k].f - f) <= dmin + 0.01 * f &&
+        (best < 0 || cabs(c[k]) > cabs(c[best])))
+      best = k;
+  return best;
+}
+
 static double negpsd(double w, void *ud) { return -rv_response_psd(ud, w); }
 
 /* Brent's method inside the bracket the samples give. */
@@ -80,7 +139,7 @@ rv_status rv_response_peaks(const rv_response *r, const rv_modes *ms,
       if (!(h >= psd[i])) { w = omega[i]; h = psd[i]; }
       out[k].omega = w;
       out[k].psd = h;
-      out[k].mode = ms ? rv_modes_nearest(ms, w / (2 * RV_PI)) : -1;
+      out[k].mode = belongs(r, ms, w);
     }
     k++;
   }

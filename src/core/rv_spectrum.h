@@ -30,15 +30,25 @@ double rv_response_psd(const rv_response *r, double omega);
 rv_status rv_response_psd_grid(const rv_response *r, const double *omega,
                                size_t n, double *psd, rv_error *e);
 
+/* What each mode of ms contributes to the displacement at the point, per
+** unit track amplitude, at omega: the modal expansion of the symmetric
+** system, each oscillating mode together with its conjugate.  The
+** contributions of a complete set of modes add up to the response. */
+rv_status rv_response_modal(const rv_response *r, const rv_modes *ms, double omega,
+                            double complex *contrib, rv_error *e);
+
 typedef struct rv_peak {
   double omega;     /* refined position, rad/s */
   double psd;       /* height there */
-  int mode;         /* index of the nearest damped mode, or -1 */
+  int mode;         /* the mode it belongs to (see below), or -1 */
 } rv_peak;
 
 /* Local maxima of a sampled PSD (omega[], psd[] ascending), each refined
-** by Brent's method on the continuous Gc; nearest mode from ms (may be
-** NULL).  Writes at most max peaks, *np receives how many there are. */
+** by Brent's method on the continuous Gc, each with the mode of ms (may be
+** NULL) it belongs to: the nearest in frequency of the modes that reach the
+** point, and among modes within 1 % of that distance the one contributing
+** most at the point (rv_response_modal).
+** Writes at most max peaks, *np receives how many there are. */
 rv_status rv_response_peaks(const rv_response *r, const rv_modes *ms,
                             const double *omega, const double *psd,
                             size_t n, rv_peak *out, size_t max, size_t *np,

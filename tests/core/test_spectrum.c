@@ -83,7 +83,80 @@ static void peaks_are_found_refined_and_named(void **state) {
   assert_error(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_EINVAL, &e, "ascending", NULL);
 }
 
+/* The modal expansion adds up to the direct solve, for every case (with the
+** degenerate bogie-pitch pair of "none" too) and points along the body. */
+static void modal_contributions_add_up(void **state) {
+  rv_model m;
+  rv_modes ms;
+  rv_response r;
+  rv_track t = rv_track_good();
+  rv_error e;
+  (void)state;
+  for (int c = 0; c < RV_NCASES; c++) {
+    ref_model(&m, (rv_case)c, 15e6);
+    assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
+    for (double x = 0; x <= 26.4; x += 6.6) {
+      assert_int_equal(rv_response_init(&r, &m, 170, &t, x, &e), RV_OK);
+      for (double f = 0.3; f < 40; f *= 1.7) {
+        double complex cc[2 * RV_NDOF], sum = 0, Q[RV_NDOF], q;
+        double scale = 0;     /* near an antiresonance the terms cancel */
+        assert_int_equal(rv_response_modal(&r, &ms, W(f), cc, &e), RV_OK);
+        for (int k = 0; k < ms.n; k++) { sum += cc[k]; scale += cabs(cc[k]); }
+        assert_int_equal(rv_frf_solve(&m, W(f), r.V, Q, &e), RV_OK);
+        q = Q[0] + (13.2 - x) * Q[1] + rv_model_X(&m, x) * Q[2];
+        assert_near(cabs(sum - q), 0, 1e-9 * scale);
+      }
+    }
+  }
+}
+
+/* Which mode a peak belongs to, where frequency alone cannot tell. */
+static void peaks_belong_to_modes_that_reach_the_point(void **state) {
+  rv_model m;
+  rv_modes ms;
+  rv_response r;
+  rv_track t = rv_track_good();
+  rv_error e;
+  enum { N = 2001 };
+  static double om[N], ps[N];
+  rv_peak pk[64];
+  size_t np;
+  int found = 0;
+  (void)state;
+  for (int i = 0; i < N; i++) om[i] = W(0.01 * i);
+  /* without a rod the bogies pitch on their own: bogie 1 and bogie 2 */
+  ref_model(&m, RV_CASE_NONE, 10e6);
+  assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
+  assert_string_equal(ms.mode[5].name, "bogie 1 pitch");
+  assert_string_equal(ms.mode[6].name, "bogie 2 pitch");
+  assert_near(ms.mode[5].energy[RV_THB1], 1, 1e-9);
+  /* ... and no carbody peak is theirs */
+  assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
+  assert_int_equal(rv_response_psd_grid(&r, om, N, ps, &e), RV_OK);
+  assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
+  for (size_t k = 0; k < np && k < 64; k++) {
+    assert_true(pk[k].mode >= 0);
+    assert_true(pk[k].mode != 5 && pk[k].mode != 6);
+  }
+  /* with the rod, the middle's 9.5 Hz peak is the out-of-phase pitch: it
+  ** drives the bending through the rods (K35 = -K37), the in-phase one
+  ** drives the carbody's pitch, which the middle does not feel */
+  ref_model(&m, RV_CASE_DAMPED, 10e6);
+  assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
+  assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
+  assert_int_equal(rv_response_psd_grid(&r, om, N, ps, &e), RV_OK);
+  assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
+  for (size_t k = 0; k < np && k < 64; k++)
+    if (fabs(pk[k].omega / W(1) - 9.54) < 0.1) {
+      assert_string_equal(ms.mode[pk[k].mode].name, "bogie pitch, out of phase");
+      found = 1;
+    }
+  assert_true(found);
+}
+
 static const struct CMUnitTest tests[] = {
+  cmocka_unit_test(modal_contributions_add_up),
+  cmocka_unit_test(peaks_belong_to_modes_that_reach_the_point),
   cmocka_unit_test(psd_is_G_times_frf_squared),
   cmocka_unit_test(increase_at_8_hz),
   cmocka_unit_test(peaks_are_found_refined_and_named),
