@@ -63,7 +63,7 @@ local function value(what, at, case, ktr, j)
   return study.row(t, what, at, case == "none" and {case = "none"} or {case = case, ktr = ktr})[j]
 end
 
-local marked = false
+local marks = {}
 csv = {}
 for _, tab in ipairs({{"table2", "rms", "Table 2 -- increase of RMS due to the rod [%]"},
                       {"table3", "nmv", "Table 3 -- increase of NMV due to the rod [%]"}}) do
@@ -75,10 +75,10 @@ for _, tab in ipairs({{"table2", "rms", "Table 2 -- increase of RMS due to the r
       for i, ktr in ipairs(study.paper.ktr) do
         local ours = study.pct(value(tab[2], at, "damped", ktr, j), value(tab[2], at, "none", 0, j))
         local paper = study.paper[tab[1]][at][speed][i]
-        local diff, rel, far = study.compare(paper, ours, "pct")
-        marked = marked or far
-        r[#r + 1] = string.format("%6.2f / %6.2f%s", paper, ours, far and " *" or "  ")
-        csv[#csv + 1] = {tab[1], at, speed, ktr, paper, ours, diff, rel}
+        local diff, rel, _, mark = study.compare(paper, ours, "pct")
+        for ch in mark:gmatch(".") do marks[ch] = true end
+        r[#r + 1] = string.format("%6.2f / %6.2f %-2s", paper, ours, mark)
+        csv[#csv + 1] = {tab[1], at, speed, ktr, paper, ours, diff, rel, mark}
       end
       rows[#rows + 1] = r
     end
@@ -87,11 +87,11 @@ for _, tab in ipairs({{"table2", "rms", "Table 2 -- increase of RMS due to the r
               rows = rows}
 end
 study.csv(o, "default_tables", {"table", "point", "speed_kmh", "ktr", "paper_pct",
-  "railvib_pct", "diff_points", "rel_pct"}, csv)
-if marked then
-  print(string.format("* RMS or NMV differ by more than %d %%: (1 + railvib)/(1 + paper) - 1.",
-    study.tolerance))
-  print("  railvib follows MODEL.md and is not tuned to the paper (scripts/paper.lua).")
+  "railvib_pct", "diff_points", "rel_pct", "mark"}, csv)
+if marks["*"] or marks["+"] then
+  print(study.legend("RMS or NMV values"))
+  print("  (* compares (1 + railvib)/(1 + paper); + the increases themselves)")
+  print("railvib follows MODEL.md and is not tuned to the paper (scripts/paper.lua).")
 end
 
 local spectra = {}

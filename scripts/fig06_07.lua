@@ -56,24 +56,35 @@ figure(6, fig6)
 -- The increases the paper's text quotes (MODEL.md section 9).
 local function gc(v, at, f) return study.gc(v, speed, at, f) end
 study.section("Figure 6 -- increase of the PSD due to the rod, middle of the carbody")
-local rows = {}
+-- rows for the terminal, csv with the numbers; mark as study.compare does
+local anymark
+local function increase(rows, csv, what, paper, inc, note)
+  local _, _, far, mark = study.compare(paper, inc, "pct")
+  anymark = anymark or far
+  rows[#rows + 1] = {what, (note and "~" or "") .. study.f(paper, 2), study.f(inc, 2), mark}
+  csv[#csv + 1] = {what, paper, note or "", inc, mark}
+end
+local head = {"what", "paper_pct", "paper_note", "railvib_pct", "mark"}
+local rows, csv = {}, {}
 local paper8 = {43.34, 115.29, 154.95}
 for i = 2, 4 do
   local inc = study.pct(gc(fig6[i][2], "middle", 8), gc(fig6[1][2], "middle", 8))
-  rows[#rows + 1] = {"at 8 Hz, " .. fig6[i][1] .. " vs none", paper8[i - 1], study.f(inc, 2)}
+  increase(rows, csv, "at 8 Hz, " .. fig6[i][1] .. " vs none", paper8[i - 1], inc)
 end
-rows[#rows + 1] = {"at 9.63 Hz, ktr20 vs ktr10", "~400",
-  study.f(study.pct(gc(fig6[4][2], "middle", 9.63), gc(fig6[2][2], "middle", 9.63)), 2)}
-study.table{head = {"PSD increase", "paper [%]", "railvib [%]"}, rows = rows}
-study.csv(o, "fig06_increase", {"what", "paper_pct", "railvib_pct"}, rows)
+increase(rows, csv, "at 9.63 Hz, ktr20 vs ktr10", 400,
+  study.pct(gc(fig6[4][2], "middle", 9.63), gc(fig6[2][2], "middle", 9.63)), "approximately")
+study.table{head = {"PSD increase", "paper [%]", "railvib [%]", ""}, rows = rows,
+  note = anymark and study.legend("PSD values") or nil}
+study.csv(o, "fig06_increase", head, csv)
 
 figure(7, fig7)
 
 study.section("Figure 7 -- increase of the PSD without rod damping (ktr = 20 MN/m)")
-rows = {}
+rows, csv, anymark = {}, {}, false
 for _, r in ipairs({{"middle", 8, 3.3}, {"middle", 9.63, 11.8}, {"bogie1", 1.89, 4.7}}) do
   local inc = study.pct(gc(fig7[2][2], r[1], r[2]), gc(fig7[1][2], r[1], r[2]))
-  rows[#rows + 1] = {string.format("%s at %g Hz", r[1], r[2]), r[3], study.f(inc, 2)}
+  increase(rows, csv, string.format("%s at %g Hz", r[1], r[2]), r[3], inc)
 end
-study.table{head = {"undamped vs damped", "paper [%]", "railvib [%]"}, rows = rows}
-study.csv(o, "fig07_increase", {"what", "paper_pct", "railvib_pct"}, rows)
+study.table{head = {"undamped vs damped", "paper [%]", "railvib [%]", ""}, rows = rows,
+  note = anymark and study.legend("PSD values") or nil}
+study.csv(o, "fig07_increase", head, csv)

@@ -67,14 +67,20 @@ study.section("Figure 8 -- the largest increases, paper vs railvib")
 local quoted = {
   {"a", 1, 10.2, 10}, {"a", 2, 13.2, 11}, {"b", 1, 12, 19}, {"b", 2, 21.8, 20}, {"c", 2, 12.36, 10},
 }
-rows = {}
+rows, csv = {}, {}
+local anymark = false
 for _, q in ipairs(quoted) do
   local val, at = maximum(q[1], q[2])
+  local _, _, far, mark = study.compare(q[3], val, "pct")
+  anymark = anymark or far
   rows[#rows + 1] = {string.format("(%s) ctr = %g", q[1], ctrs[q[2]] / 1e3),
-    string.format("%.2f at %g", q[3], q[4]), string.format("%.2f at %g", val, at)}
+    string.format("%.2f at %g", q[3], q[4]), string.format("%.2f at %g", val, at), mark}
+  csv[#csv + 1] = {q[1], ctrs[q[2]], q[3], q[4] * 1e6, val, at * 1e6, mark}
 end
-study.table{head = {"diagram", "paper: % at ktr", "railvib: % at ktr"}, rows = rows}
-study.csv(o, "fig08_maxima", {"diagram", "paper", "railvib"}, rows)
+study.table{head = {"diagram", "paper: % at ktr", "railvib: % at ktr", ""}, rows = rows,
+  note = anymark and ("ktr in MN/m\n" .. study.legend("PSD values")) or "ktr in MN/m"}
+study.csv(o, "fig08_maxima", {"diagram", "ctr", "paper_pct", "paper_ktr", "railvib_pct", "railvib_ktr",
+  "mark"}, csv)
 
 local titles = {a = "(a) middle of the carbody, 8 Hz", b = "(b) middle of the carbody, 9.63 Hz",
                 c = "(c) above bogie 1, carbody-pitch peak"}

@@ -12,6 +12,7 @@ local sgrid, kgrid = study.grid(o)
 local speeds, ktrs = study.values(sgrid), study.values(kgrid)
 local figures = {{9, 8, "carbody bending"}, {10, 9.63, "bogie pitch"}}
 local points = {{"a", "middle"}, {"b", "bogie1"}}
+local LOW = 60        -- the zoomed panels (a'), (b'): 10 ... LOW km/h, where the PSD is small
 
 -- psd[f][at][i][j]: Gc at frequency f, point at, stiffness ktrs[i], speed speeds[j]
 local psd, csv = {}, {}
@@ -58,25 +59,38 @@ for _, fig in ipairs(figures) do
     study.section(string.format("Figure %d%s -- PSD at %g Hz (%s), %s",
       fig[1], letter, f, fig[3], study.points[at]))
     study.table{head = head, rows = rows, note = "PSD of acceleration in (m/s²)²·s/rad"}
-    local curves = {}
-    for _, i in ipairs(shown) do
-      curves[#curves + 1] = {x = speeds, y = psd[f][at][i],
-                             label = string.format("ktr = %g MN/m", ktrs[i] / 1e6)}
+    -- the figure: every stiffness in the file, three in the terminal; and the
+    -- paper's panel (a')/(b'), a zoom on the low speeds, 10 ... LOW km/h
+    local all, few, lowx, low = {}, {}, {}, {}
+    for _, speed in ipairs(speeds) do if speed <= LOW then lowx[#lowx + 1] = speed end end
+    for i, ktr in ipairs(ktrs) do
+      local label = string.format("ktr = %g MN/m", ktr / 1e6)
+      all[i] = {x = speeds, y = psd[f][at][i], label = label}
+      low[i] = {x = lowx, y = table.move(psd[f][at][i], 1, #lowx, 1, {}), label = label}
     end
-    study.figure(o, string.format("fig%02d%s", fig[1], letter), curves, {log = true,
-      title = string.format("PSD at %g Hz (%s), %s", f, fig[3], study.points[at]),
-      xlabel = "velocity [km/h]", ylabel = "PSD of acceleration [(m/s²)²·s/rad]"})
+    local lowfew = {}
+    for _, i in ipairs(shown) do few[#few + 1], lowfew[#lowfew + 1] = all[i], low[i] end
+    local name = string.format("fig%02d%s", fig[1], letter)
+    local popts = {log = true, title = string.format("PSD at %g Hz (%s), %s", f, fig[3], study.points[at]),
+      xlabel = "velocity [km/h]", ylabel = "PSD of acceleration [(m/s²)²·s/rad]"}
+    study.figure(o, name, all, popts, few)
+    popts.title = string.format("(%s') %s, 10-%d km/h", letter, popts.title, LOW)
+    study.figure(o, name .. "_low", low, popts, lowfew)
   end
 end
 
 -- The increases from ktr = 10 to 20 MN/m that the paper's text quotes.
 local v10, v20 = vehicle{ktr = 10e6}, vehicle{ktr = 20e6}
-local rows = {}
+local rows, csv, anymark = {}, {}, false
 for _, q in ipairs({{8, 121, 19}, {8, 158, 28.8}, {9.63, 147, 432.8}, {9.63, 190, 422.7}}) do
   local f, speed = q[1], q[2]
   local inc = study.pct(study.gc(v20, speed, "middle", f), study.gc(v10, speed, "middle", f))
-  rows[#rows + 1] = {string.format("%g Hz, %d km/h", f, speed), q[3], study.f(inc, 2)}
+  local _, _, far, mark = study.compare(q[3], inc, "pct")
+  anymark = anymark or far
+  rows[#rows + 1] = {string.format("%g Hz, %d km/h", f, speed), study.f(q[3], 2), study.f(inc, 2), mark}
+  csv[#csv + 1] = {string.format("%g Hz, %d km/h", f, speed), f, speed, q[3], inc, mark}
 end
 study.section("Figures 9 and 10 -- PSD increase, ktr 20 vs 10 MN/m, middle of the carbody")
-study.table{head = {"at", "paper [%]", "railvib [%]"}, rows = rows}
-study.csv(o, "fig09_10_increase", {"at", "paper_pct", "railvib_pct"}, rows)
+study.table{head = {"at", "paper [%]", "railvib [%]", ""}, rows = rows,
+  note = anymark and study.legend("PSD values") or nil}
+study.csv(o, "fig09_10_increase", {"at", "f_Hz", "speed_kmh", "paper_pct", "railvib_pct", "mark"}, csv)

@@ -17,5 +17,6 @@ require("railvib.responses").run(o, {
   what = "nmv", figures = {15, 16, 17, 18}, table = 3,
   quoted = {middle = {[160] = 5.6, [180] = 3.3, [200] = 3.1},      -- Figure 17
             bogie1 = {[160] = 4.2, [180] = 5.3, [200] = 1.95}},
-  paper_max = {middle = "~10", bogie1 = "~6"},                     -- Figure 18
+  paper_max = {middle = {value = 10, note = "approximately"},      -- Figure 18: "almost"
+               bogie1 = {value = 6, note = "approximately"}},
 })

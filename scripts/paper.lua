@@ -1,26 +1,38 @@
 -- scripts/paper.lua -- every number the paper states about its results (MODEL.md
--- section 9, then the rest of its text), beside railvib's value and the difference.  A '*' marks
--- a difference of more than a few percent (study.tolerance): for frequencies
--- railvib/paper - 1, for increases (1 + railvib)/(1 + paper) - 1, i.e. how far
--- the two underlying quantities disagree.  Nothing here is tuned to the paper.
+-- section 9, then the rest of its text), beside railvib's value and the difference.  Marks
+-- (study.compare): '*' a difference of more than a few percent (study.tolerance): for
+-- frequencies railvib/paper - 1, for increases (1 + railvib)/(1 + paper) - 1, i.e. how far
+-- the two underlying quantities disagree; '+' an increase that itself differs by more than
+-- 10 % relative and 1 point (a small increase read wrongly hides behind '*').
+-- Nothing here is tuned to the paper.
 --
 --   railvib scripts/paper.lua [--csv DIR] [--quick]
 local study = require("railvib.study")
-local o = study.args(arg, "paper", "the paper's numbers beside railvib's")
+local o = study.args(arg, "paper", "the paper's numbers beside railvib's", {plot = false})
 
-local rows, csv, nmarked = {}, {}, 0
-local function report(id, what, paper, ours, kind, note)
-  local diff, rel, far = study.compare(paper, ours, kind)
-  if far then nmarked = nmarked + 1 end
+local rows, csv, count = {}, {}, {star = 0, plus = 0, any = 0}
+local function report(id, what, paper, ours, kind, note, extra)
+  local diff, rel, far, mark = study.compare(paper, ours, kind)
+  if mark:find("*", 1, true) then count.star = count.star + 1 end
+  if mark:find("+", 1, true) then count.plus = count.plus + 1 end
+  if far then count.any = count.any + 1 end
   local unit = kind == "pct" and "%" or "Hz"
-  rows[#rows + 1] = {what, string.format("%.2f %s", paper, unit), string.format("%.2f %s", ours, unit),
+  local r = {what, string.format("%.2f %s", paper, unit), string.format("%.2f %s", ours, unit),
     kind == "pct" and string.format("%+.2f pt", diff) or string.format("%+.1f %%", rel),
-    far and "*" or "", note or ""}
-  csv[#csv + 1] = {id, what, paper, ours, diff, rel, far and 1 or 0, note or ""}
+    mark}
+  for _, x in ipairs(extra or {}) do r[#r + 1] = x end
+  r[#r + 1] = note or ""
+  rows[#rows + 1] = r
+  csv[#csv + 1] = {id, what, paper, ours, diff, rel, far and 1 or 0, note or "", mark}
 end
-local function flush(title)
+local function flush(title, head, note)
   study.section(title)
-  study.table{head = {"quantity", "paper", "railvib", "diff", "", "note"}, rows = rows}
+  head = head or {"quantity", "paper", "railvib", "diff", "", "note"}
+  local notes = false                   -- no note in this section: no empty column
+  for _, r in ipairs(rows) do notes = notes or r[#head] ~= "" end
+  if not notes then head = table.move(head, 1, #head - 1, 1, {}) end
+  study.table{head = head, rows = rows,
+              note = note}
   rows = {}
 end
 
@@ -29,16 +41,21 @@ local none, rod = vehicle{case = "none"}, {}
 for _, k in ipairs({10, 15, 20}) do rod[k] = vehicle{ktr = k * 1e6} end
 local undamped20 = vehicle{ktr = 20e6, case = "undamped"}
 
--- 1. The PSD peaks the text names (Figure 6), with the natural frequency of the
---    mode each belongs to.
-local function peak(v, at, mode, near)
-  local p = study.peak(v:psd{speed = speed, at = at}, mode, near)
-  if not p then return 0 / 0, "no peak of this mode found" end
-  return p.f, string.format("mode: %.3f Hz", p.mode_f or 0 / 0)
-end
+-- 1. The frequencies the text names (Figure 6).  The paper reads them off its
+--    PSD curves and calls them natural frequencies; railvib's PSD peak is what
+--    is compared (and marked), its natural frequency f0 of that mode is shown
+--    beside it: a peak lies off f0 where the track input, shaped by the
+--    wheelbases, falls steeply.
+local worst = nil       -- the row whose peak lies farthest from the paper
 local function peakrow(id, what, v, at, mode, paper)
-  local f, note = peak(v, at, mode, paper)
-  report(id, what, paper, f, "hz", note)
+  local p = study.peak(v:psd{speed = speed, at = at}, mode, paper)
+  local f, f0 = p and p.f or 0 / 0, p and p.mode_f
+  report(id, what, paper, f, "hz", p and "" or "no peak of this mode found",
+    {f0 and study.f(f0, 3) or "", f0 and string.format("%+.1f %%", 100 * (f0 / paper - 1)) or ""})
+  csv[#csv][10] = f0
+  if p and f0 and (not worst or math.abs(f / paper - 1) > math.abs(worst.f / worst.paper - 1)) then
+    worst = {what = mode, paper = paper, f = f, f0 = f0}
+  end
 end
 peakrow("peak_bounce", "carbody bounce, middle, no rod", none, "middle", "carbody bounce", 1.17)
 peakrow("peak_bogie_bounce", "bogie bounce, middle, no rod", none, "middle", "bogie bounce", 6.65)
@@ -49,7 +66,17 @@ for _, k in ipairs({10, 15, 20}) do
   peakrow("peak_pitch_ktr" .. k, "carbody pitch, bogie 1, ktr " .. k, rod[k], "bogie1",
     "carbody pitch", ({[10] = 1.72, [15] = 1.81, [20] = 1.89})[k])
 end
-flush("1. PSD peaks at 200 km/h (Figure 6)")
+local note1 = "paper: the frequency the paper names; railvib: railvib's PSD peak (compared,\n"
+  .. "marked); f0: railvib's natural frequency of that mode, f0 diff: f0 vs the paper."
+if worst then
+  -- (the f0 difference rounded up to one decimal, so that "within" holds)
+  note1 = note1 .. string.format("\nThe paper's %.2f Hz \"%s\" is compared with a PSD peak, at"
+    .. " %.2f Hz\n(%+.1f %%); railvib's natural frequency %.3f Hz agrees with it within %.1f %%.",
+    worst.paper, worst.what, worst.f, 100 * (worst.f / worst.paper - 1), worst.f0,
+    math.ceil(math.abs(1000 * (worst.f0 / worst.paper - 1))) / 10)
+end
+flush("1. PSD peaks at 200 km/h (Figure 6) and natural frequencies f0 [Hz]",
+  {"quantity", "paper", "railvib", "diff", "", "f0", "f0 diff", "note"}, note1)
 
 -- 2. Increases of the PSD at fixed frequencies (Figures 6 and 7).
 local function gc(v, at, f) return study.gc(v, speed, at, f) end
@@ -132,6 +159,7 @@ for _, q in ipairs({{8, 121, 19}, {8, 158, 28.8}, {9.63, 147, 432.8}, {9.63, 190
 end
 flush("6. Figures 9 and 10 -- PSD increase from ktr 10 to 20 MN/m, middle")
 local sgrid = study.grid(o)
+local coarse = o.quick and string.format("\n   --quick: the largest increases on a coarse grid, every %g km/h", sgrid[3]) or ""
 local damping = vehicle{ktr = 20e6}:sweep{speed = sgrid, case = {values = {"damped", "undamped"}},
                                           at = points, what = {"rms", "nmv"}}
 local three = vehicle{ktr = 20e6}:sweep{speed = {values = study.paper.speeds},
@@ -161,14 +189,19 @@ for _, q in ipairs({{"fig14_middle", "Fig. 14: RMS middle, largest", 8.9, "rms",
   report(q[1], q[2], q[3], best, "pct", string.format("at %d km/h", at))
 end
 flush("7. Figures 13, 14, 17, 18 -- increase without rod damping, ktr 20 MN/m\n"
-  .. "   (Figure 18: the paper says \"almost\" 10 and 6 %)")
+  .. "   (Figure 18: the paper says \"almost\" 10 and 6 %)" .. coarse)
 
-study.csv(o, "paper", {"id", "quantity", "paper", "railvib", "diff", "rel_pct", "marked", "note"}, csv)
+study.csv(o, "paper", {"id", "quantity", "paper", "railvib", "diff", "rel_pct", "marked", "note", "mark",
+  "f0_Hz"}, csv)
 study.csv(o, "paper_values", {"what", "point", "speed_kmh", "case", "ktr", "value"}, values)
 
 print()
-print(string.format("%d of %d numbers differ from the paper by more than %d %% (marked *).",
-  nmarked, #csv, study.tolerance))
+print(study.legend())
+print(string.format("%d of %d numbers differ from the paper by more than %d %% (marked *);",
+  count.star, #csv, study.tolerance))
+print(string.format("%d increases differ by more than %g %% and %g point (marked +);",
+  count.plus, study.inc_tolerance, study.inc_points))
+print(string.format("%d of %d are marked in all (some carry both marks).", count.any, #csv))
 print("railvib implements MODEL.md, which restates the paper's model with its signs")
 print("re-derived from the mechanics; where the two part, the paper's own numerics")
 print("cannot be checked from its text.  Nothing here is tuned to the paper.")

@@ -1,6 +1,8 @@
 -- scripts/tour.lua -- a walk through the model for a class: the vehicle, its modes,
 -- one spectrum, the three traction-rod cases, geometric filtering, ride comfort.
 -- On a terminal it waits for Enter between the steps; in a pipe it runs through.
+-- --csv DIR writes its numbers (tour_modes, tour_psd, tour_peaks, tour_cases,
+-- tour_rms), --plot DIR its two figures (tour_psd, tour_rms).
 --
 --   railvib scripts/tour.lua [--quick] [--csv DIR] [--plot DIR]
 local study = require("railvib.study")
@@ -49,10 +51,13 @@ carbody bends at about 8 Hz.
     m = v:modes()   -- and v:animate(k) shows mode k moving (Ctrl-C stops it)]])
 local modes = v:modes()
 rows = {}
+local csv = {}
 for k, m in ipairs(modes) do
   rows[k] = {k, m.name, study.f(m.f, 3), study.f(m.f_undamped, 3), study.f(m.zeta, 3)}
+  csv[k] = {k, m.name, m.f, m.f_undamped, m.zeta}
 end
 study.table{head = {"#", "mode", "f [Hz]", "undamped f [Hz]", "ζ"}, rows = rows}
+study.csv(o, "tour_modes", {"k", "name", "f_Hz", "f_undamped_Hz", "zeta"}, csv)
 local bending
 for k, m in ipairs(modes) do if study.named(m.name, "bending") then bending = k end end
 if bending and o.term then
@@ -69,12 +74,17 @@ middle of the carbody:
     s = v:psd{speed = 200, at = "middle"};  plot(s);  s:peaks()]])
 local s = v:psd{speed = 200, at = "middle"}
 study.figure(o, "tour_psd", s, {xlim = {0, 20}})
-rows = {}
+if o.csv then s:csv(o.csv .. "/tour_psd.csv") end
+rows, csv = {}, {}
 local list = s:peaks()
 for i = 1, #list do
   local p = list[i]
-  if p.f < 12 then rows[#rows + 1] = {study.f(p.f, 2), study.e(p.psd), p.mode or "", study.f(p.mode_f or 0, 3)} end
+  if p.f < 12 then      -- a peak no mode claims: its mode columns stay blank
+    rows[#rows + 1] = {study.f(p.f, 2), study.e(p.psd), p.mode or "", p.mode_f and study.f(p.mode_f, 3) or ""}
+    csv[#csv + 1] = {p.f, p.psd, p.mode or "", p.mode_f}
+  end
 end
+study.csv(o, "tour_peaks", {"f_Hz", "psd", "mode", "mode_f_Hz"}, csv)
 study.table{head = {"peak f [Hz]", "PSD", "nearest mode", "its f [Hz]"}, rows = rows,
             note = "A peak lies near a mode, not on it: the track input is shaped by the wheelbases."}
 
@@ -85,13 +95,15 @@ springs and dampers ("damped", ktr = 10 MN/m, ctr = 25 kN·s/m) and as springs
 only ("undamped"). The RMS acceleration sums the PSD; NMV weights it by human
 sensitivity (EN 12299).
     vehicle{case = "none"}:rms{speed = 200, at = "middle"}]])
-rows = {}
+rows, csv = {}, {}
 for _, c in ipairs({"none", "damped", "undamped"}) do
   local w = vehicle{case = c}
-  rows[#rows + 1] = {c, study.f(w:rms{speed = 200, at = "middle"}, 5),
-    study.f(w:rms{speed = 200, at = "bogie1"}, 5), study.f(w:nmv{speed = 200, at = "middle"}, 4),
-    study.f(w:nmv{speed = 200, at = "bogie1"}, 4)}
+  local r = {c, w:rms{speed = 200, at = "middle"}, w:rms{speed = 200, at = "bogie1"},
+             w:nmv{speed = 200, at = "middle"}, w:nmv{speed = 200, at = "bogie1"}}
+  csv[#csv + 1] = r
+  rows[#rows + 1] = {c, study.f(r[2], 5), study.f(r[3], 5), study.f(r[4], 4), study.f(r[5], 4)}
 end
+study.csv(o, "tour_cases", {"case", "rms_middle", "rms_bogie1", "nmv_middle", "nmv_bogie1"}, csv)
 study.table{head = {"case", "RMS middle", "RMS bogie 1", "NMV middle", "NMV bogie 1"},
             rows = rows, note = "at 200 km/h; RMS in m/s²"}
 print("The rod passes the bogies' pitch to the carbody: the middle, where bending\n"
@@ -121,6 +133,7 @@ study.table{head = {"n", "wheelbase", "f [Hz]", "PSD at f", "PSD at 1.1 f"}, row
 print("So the response does not grow steadily with speed; the RMS over speed:")
 local sweep = none:sweep{speed = o.quick and {10, 200, 10} or {10, 200, 2},
                          at = {"middle", "bogie1"}, what = {"rms"}}
+if o.csv then sweep:csv(o.csv .. "/tour_rms.csv") end
 local curves = {}
 for _, at in ipairs({"middle", "bogie1"}) do
   curves[#curves + 1] = {x = sweep.speed, y = study.row(sweep, "rms", at), label = study.points[at]}

@@ -76,6 +76,13 @@ ok($t2 && near($t2->{paper_pct}, 125.06, 1e-9), 'default: Table 2 paper value 12
 ok($t2 && near($t2->{railvib_pct}, 100 * (0.0942428 / 0.0395360 - 1), 2e-3),
    'default: Table 2 railvib value = damped/none - 1') or diag($t2 && $t2->{railvib_pct});
 like($out{default}{out}, qr/Table 3 -- increase of NMV/, 'default: prints Table 3');
+{
+    my ($r) = rows_where(\@tab, table => 'table2', point => 'bogie1', speed_kmh => 180, ktr => 1e7);
+    ok($r && $r->{mark} eq '+', 'default: Table 2 bogie 1, 180 km/h, ktr 10 (6.59 vs 4.57) is marked +')
+        or diag($r && $r->{mark});
+    like($out{default}{out}, qr/^bogie1\s+180\s+6\.59 \/\s+4\.57 \+/m, 'default: and shows the +');
+    like($out{default}{out}, qr/^\+ the increase differs by > 10 % and > 1 point$/m, 'default: the + legend');
+}
 
 # --------------------------------------------------------------- paper.lua
 
@@ -108,13 +115,46 @@ for my $k (10, 15, 20) {
     ok($rr > 0.05 && $rr < 0.15, 'paper: Table 2 at 160 km/h reads about 10 % higher') or diag($rr);
     ok($rn > 0.12 && $rn < 0.30, 'paper: Table 3 at 160 km/h reads about 20 % higher') or diag($rn);
 }
-my $marks_ok = 1;
+# Marks: '*' the quantities differ by > 3 %; '+' an increase itself differs by
+# > 10 % relative and > 1 point (peak_* rows are frequencies: '*' only).
+my ($marks_ok, $nstar, $nplus, $nany) = (1, 0, 0, 0);
 for my $r (@paper) {
-    my $far = abs($r->{rel_pct}) > 3 ? 1 : 0;
-    $marks_ok &&= ($r->{marked} == $far);
+    my $star = ($r->{rel_pct} !~ /\d/ || abs($r->{rel_pct}) > 3) ? 1 : 0;   # no value (nan): marked
+    my $plus = ($r->{id} !~ /^peak_/ && abs($r->{diff}) > 1
+                && abs($r->{diff}) > 0.1 * abs($r->{paper})) ? 1 : 0;
+    my $want = ($star ? '*' : '') . ($plus ? '+' : '');
+    $marks_ok &&= ($r->{marked} == ($star || $plus ? 1 : 0)) && $r->{mark} eq $want;
+    diag("$r->{id}: marked $r->{marked} '$r->{mark}', expected '$want'") unless $r->{mark} eq $want;
+    $nstar += $star; $nplus += $plus; $nany += ($star || $plus);
 }
-ok($marks_ok, 'paper: exactly the rows off by more than 3 % are marked');
-like($out{paper}{out}, qr/\d+ of 72 numbers differ from the paper by more than 3 %/, 'paper: summary line');
+ok($marks_ok, 'paper: exactly the rows off by more than 3 % (*) or whose increase is off by 10 % and 1 point (+) are marked');
+for ([table2_bogie1_180_ktr10 => 6.59], [fig14_middle => 8.9], [fig18_middle => 10], [fig08a_25 => 10.2]) {
+    my $r = $p{$_->[0]};
+    ok($r && near($r->{paper}, $_->[1], 1e-9) && $r->{mark} =~ /\+/,
+       "paper: $_->[0] (paper $_->[1]) is marked + for a small increase read differently")
+        or diag($r && "$r->{railvib} '$r->{mark}'");
+}
+like($out{paper}{out}, qr/^\* the quantities differ by > 3 %\n\+ the increase differs by > 10 % and > 1 point$/m,
+     'paper: a legend says which mark means what');
+like($out{paper}{out}, qr/^$nstar of 72 numbers differ from the paper by more than 3 % \(marked \*\);$/m,
+     'paper: summary line counts the * rows');
+like($out{paper}{out}, qr/^$nplus increases differ by more than 10 % and 1 point \(marked \+\);$/m,
+     'paper: summary line counts the + rows');
+like($out{paper}{out}, qr/^$nany of 72 are marked in all/m, 'paper: summary line counts all marked rows');
+{
+    my $r = $p{peak_bogie_bounce};
+    ok($r && near($r->{f0_Hz}, 6.689, 1e-3), 'paper: the bogie-bounce row carries its natural frequency');
+    like($out{paper}{out}, qr/bogie bounce, middle, no rod\s+6\.65 Hz\s+\S+ Hz\s+\S+ %\s+\*?\s+6\.689\s+\+0\.6 %/,
+         'paper: section 1 shows the natural frequency beside the PSD peak');
+    like($out{paper}{out}, qr/6\.65 Hz "bogie bounce" is compared with a PSD peak.*\n.*natural frequency 6\.689 Hz agrees with it within 0\.6 %/,
+         'paper: the note says the peak, not the natural frequency, is compared');
+    like($out{paper}{out}, qr/--quick: the largest increases on a coarse grid, every 10 km\/h/,
+         'paper --quick says the Figure 14/18 maxima come from a coarse grid');
+    my $u = run([$prog, 'scripts/paper.lua', '--plot', "$tmp/paperplots"]);
+    is($u->{status}, 2, 'paper --plot: a usage error (it draws no figures)');
+    like($u->{err}, qr/--plot: this script draws no figures.*usage:/s, 'paper --plot: says why');
+    ok(!-e "$tmp/paperplots", 'paper --plot: no folder made');
+}
 my @pv = csv("$tmp/paper/paper_values.csv");
 for my $v (@vectors) {
     next unless $v->[1] == 160 || $v->[1] == 200;
@@ -177,6 +217,63 @@ for ([fig11_14 => 'table2', 'rms', 0.0942428, 0.0583617], [fig15_18 => 'table3',
 }
 like($out{tour}{out}, qr/Step 6 -- ride comfort/, 'tour: reaches the last step without a terminal');
 {
+    my @pk = csv("$tmp/tour/tour_peaks.csv");
+    ok(@pk > 0 && -s "$tmp/tour/tour_modes.csv" && -s "$tmp/tour/tour_psd.csv" && -s "$tmp/tour/tour_cases.csv"
+       && -s "$tmp/tour/tour_rms.csv", 'tour --csv writes its numbers');
+    my $blank = 1;
+    for my $r (@pk) { $blank &&= (($r->{mode} // '') ne '') == (($r->{mode_f_Hz} // '') ne '') }
+    ok($blank, 'tour: a peak without a mode has no mode frequency (blank, not 0.000)');
+    unlike($out{tour}{out}, qr/ 0\.000$/m, 'tour: no 0.000 mode frequency printed');
+}
+# CSV files hold numbers, not display strings.
+{
+    my %numeric = (
+        'fig11_14/fig13.csv' => [qw(speed_kmh none damped undamped increase_pct)],
+        'fig15_18/fig17.csv' => [qw(speed_kmh none damped undamped increase_pct)],
+        'fig11_14/fig14_increase.csv' => [qw(speed_kmh rms_damped rms_undamped increase_pct)],
+        'fig15_18/fig18_increase.csv' => [qw(speed_kmh nmv_damped nmv_undamped increase_pct)],
+        'fig11_14/fig14_max.csv' => [qw(paper_pct railvib_pct speed_kmh)],
+        'fig15_18/fig18_max.csv' => [qw(paper_pct railvib_pct speed_kmh)],
+        'fig08/fig08_maxima.csv' => [qw(ctr paper_pct paper_ktr railvib_pct railvib_ktr)],
+        'fig06_07/fig06_increase.csv' => [qw(paper_pct railvib_pct)],
+        'fig06_07/fig07_increase.csv' => [qw(paper_pct railvib_pct)],
+        'fig09_10/fig09_10_increase.csv' => [qw(f_Hz speed_kmh paper_pct railvib_pct)],
+        'fig11_14/fig12a.csv' => [qw(speed_kmh none ktr10 ktr15 ktr20)],
+        'fig15_18/fig16b.csv' => [qw(speed_kmh none ktr10 ktr15 ktr20)],
+    );
+    my $num = qr/^-?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?$/i;
+    for my $f (sort keys %numeric) {
+        my @rows = csv("$tmp/$f");
+        my $ok = @rows > 0;
+        for my $r (@rows) { for my $c (@{$numeric{$f}}) { $ok &&= defined $r->{$c} && $r->{$c} =~ $num } }
+        ok($ok, "$f: numbers in " . join(', ', @{$numeric{$f}}));
+    }
+    my @f13 = csv("$tmp/fig11_14/fig13.csv");
+    my ($r) = rows_where(\@f13, point => 'middle', speed_kmh => 180);
+    ok($r && rel_near($r->{increase_pct}, 100 * ($r->{undamped} / $r->{damped} - 1), 1e-9),
+       'fig11_14: Figure 13 increase = undamped/damped - 1, unrounded');
+    my @f18 = csv("$tmp/fig15_18/fig18_max.csv");
+    ($r) = rows_where(\@f18, point => 'middle');
+    ok($r && $r->{paper_pct} == 10 && $r->{paper_note} eq 'approximately', 'fig18_max: paper 10, noted approximately');
+    my @f17 = csv("$tmp/fig15_18/fig17.csv");
+    ($r) = rows_where(\@f17, point => 'middle', speed_kmh => 180);
+    ok($r && $r->{paper_pct} == 3.3 && $r->{mark} =~ /\+/, 'fig17: 3.3 % vs railvib is marked');
+    like($out{fig15_18}{out}, qr/^middle\s+180\s.*3\.30\s+\*\+$/m, 'fig15_18: Figure 17 table shows the mark');
+    my @f8 = csv("$tmp/fig08/fig08_maxima.csv");
+    ($r) = rows_where(\@f8, diagram => 'a', ctr => 25e3);
+    ok($r && $r->{paper_pct} == 10.2 && $r->{paper_ktr} == 1e7 && $r->{mark} =~ /\+/,
+       'fig08_maxima: (a) ctr 25 split into columns and marked');
+    # the undamped sweep over speed, and the increase curve of Figures 14 and 18
+    my @sw = csv("$tmp/fig11_14/fig14_sweep.csv");
+    my @und = rows_where(\@sw, case => 'undamped');
+    my @inc = csv("$tmp/fig11_14/fig14_increase.csv");
+    ok(@und >= 20 && @inc == 2 * @und, 'fig11_14: the damped/undamped sweep and the increase curve as CSV');
+    my ($u200) = rows_where(\@und, speed_kmh => 200);
+    my ($i200) = rows_where(\@inc, point => 'middle', speed_kmh => 200);
+    ok($u200 && $i200 && rel_near($u200->{rms_middle}, $i200->{rms_undamped}, 1e-12), 'fig14: the increase CSV matches the sweep');
+    ok(-s "$tmp/fig15_18/fig18_sweep.csv" && -s "$tmp/fig15_18/fig18_increase.csv", 'fig15_18: the same for NMV');
+}
+{
     my $r = run([$prog, 'tests/scripts/crosscheck.lua']);
     my ($worst) = $r->{out} =~ /^worst (\S+)/m;
     ok(defined $worst && $worst < 1e-9,
@@ -219,6 +316,10 @@ for my $name (sort keys %objects) {
     my @lines = split /\n/, $r->{out};
     ok(@lines <= 60 && @lines > 40 && width_ok($r->{out}, 200), 'plot sizes itself from COLUMNS/LINES');
     unlike($r->{out}, qr/\e\[/, 'no colour escapes when not on a terminal');
+    $r = run([$prog, '-e', 'plot(vehicle():psd{speed = 200})'], COLUMNS => 80, LINES => 24);
+    @lines = split /\n/, $r->{out};
+    ok(@lines == 23 && $lines[0] =~ /^PSD of carbody acceleration/,
+       'sized from an 80x24 terminal the plot leaves a line for the prompt') or diag(scalar @lines);
     $r = run([$prog, '-e', 'plot(vehicle():psd{speed = 200})'], COLUMNS => undef, LINES => undef);
     @lines = split /\n/, $r->{out};
     ok(@lines <= 24 && width_ok($r->{out}, 80), 'plot falls back to 80x24');
@@ -236,6 +337,36 @@ for my $name (sort keys %objects) {
     like($r->{err}, qr/plot: expected a spectrum.*got number/, 'a bad object is named');
 }
 
+{
+    # at 40x12 the peak markers of a family do not run together
+    my $r = run([$prog, '-e', "io.write(plot($objects{family}, {width = 40, height = 12, print = false}))"]);
+    unlike($r->{out}, qr/▼[\d.]*▼|[\d.]▼|▼[\d.]+[^\s\d.]/, 'plot family at 40x12: peak markers and labels do not collide')
+        or diag($r->{out});
+    # every peak marked on one curve is named in the peaks line, and only those
+    for my $log ('true', 'false') {
+        for my $size ([80, 24], [40, 12], [200, 60]) {
+            $r = run([$prog, '-e', "io.write(plot(vehicle():psd{speed = 200}, {log = $log, width = $size->[0], "
+                                 . "height = $size->[1], print = false}))"]);
+            my ($line) = $r->{out} =~ /^▼ peaks \[Hz\]: (.*)$/m;
+            my @legend = sort map { /^([\d.]+)/ } split /, /, ($line // '');
+            (my $canvas = $r->{out}) =~ s/^▼ peaks.*$//m;
+            my @drawn = sort $canvas =~ /▼([\d.]+)/g;
+            is("@legend", "@drawn", "plot log=$log at $size->[0]x$size->[1]: the peaks line names the marked peaks");
+        }
+    }
+    # a log axis close to the data (an RMS above bogie 1 lies within 0.005 ... 0.16)
+    $r = run([$prog, '-e', "io.write(plot($objects{sweep}, {at = 'bogie1', log = true, width = 80, height = 24, print = false}))"]);
+    my @ticks = $r->{out} =~ /^\s*(\S+)┤/mg;
+    is("$ticks[0] $ticks[-1]", '2e-1 5e-3', 'plot: a log sweep axis runs 5e-3 .. 2e-1 on 1-2-5 bounds')
+        or diag($r->{out});
+    # a row of numbers: axis labels from the options, and a default
+    $r = run([$prog, '-e', "local t = $objects{sweep} io.write(plot(t.rms.middle[1], {x = t.speed, "
+                         . "xlabel = 'velocity [km/h]', ylabel = 'RMS [m/s²]', width = 80, height = 24, print = false}))"]);
+    like($r->{out}, qr/^RMS \[m\/s²\]\n.*\n\s+velocity \[km\/h\]\n/s, 'plot of a row: xlabel and ylabel honoured');
+    $r = run([$prog, '-e', "local t = $objects{sweep} io.write(plot(t.rms.middle[1], {x = t.speed, width = 80, height = 24, print = false}))"]);
+    like($r->{out}, qr/^value\n.*\n\s+x\n/s, 'plot of a row: default axis labels');
+}
+
 for my $seed (1, 2) {
     my $r = run([$prog, 'tests/scripts/fuzz_plot.lua', $seed, $quick ? 200 : 2000]);
     like($r->{out}, qr/^drawn \d+ refused \d+$/m, "plot survives random and hostile input (seed $seed)")
@@ -246,7 +377,7 @@ for my $seed (1, 2) {
 
 my $have_gnuplot = !system('command -v gnuplot >/dev/null 2>&1');
 SKIP: {
-    skip 'gnuplot is not installed (apt-get install gnuplot-nox)', 11 unless $have_gnuplot;
+    skip 'gnuplot is not installed (apt-get install gnuplot-nox)', 15 unless $have_gnuplot;
     my $dir = "$tmp/files";
     mkdir $dir;
     for my $ext (qw(png svg pdf)) {
@@ -263,6 +394,19 @@ SKIP: {
     is($r->{status}, 0, 'a script with --plot DIR runs') or diag($r->{err});
     is(substr(StudyTest::slurp("$tmp/fig08plots/fig08a.png") // '', 0, 8), "\x89PNG\r\n\x1a\n",
        'a script with --plot DIR writes PNG figures');
+    $r = run([$prog, 'scripts/fig11_14.lua', '--quick', '--svg', '--plot', "$tmp/f1114"]);
+    my @want = map { "fig$_.svg" } qw(11a 11b 12a 12b 13a 13b 14);
+    is(join(' ', grep { -s "$tmp/f1114/$_" } @want), "@want", 'fig11_14 --plot: a file for every figure, 12 and 13 too')
+        or diag($r->{err});
+    $r = run([$prog, 'scripts/fig09_10.lua', ($quick ? '--quick' : ()), '--svg', '--plot', "$tmp/f0910"]);
+    @want = map { "fig$_.svg" } qw(09a 09a_low 09b 09b_low 10a 10a_low 10b 10b_low);
+    is(join(' ', grep { -s "$tmp/f0910/$_" } @want), "@want", "fig09_10 --plot: the panels and the low-speed (a'), (b') ones");
+    my $svg = StudyTest::slurp("$tmp/f0910/fig09a.svg") // '';
+    my %k = map { $_ => 1 } $svg =~ /ktr = (\d+) MN\/m/g;
+    is(join(' ', sort { $a <=> $b } keys %k), $quick ? '10 15 20' : '10 11 12 13 14 15 16 17 18 19 20',
+       'fig09_10: the file has every stiffness of the grid (the terminal shows 10, 15, 20)');
+    like(StudyTest::slurp("$tmp/f0910/fig10b_low.svg") // '', qr/\(b'\) PSD at 9\.63 Hz.*10-60 km\/h/,
+         "fig09_10: the (b') panel is the low-speed zoom");
     $r = run([$prog, '-e', "plot($objects{data}, {out = '$tmp/no/such/dir/f.png'})"]);
     like($r->{err}, qr/plot: cannot write \S+f\.png: No such file or directory/, 'an unwritable file is named');
     $r = run([$prog, '-e', "plot($objects{sweep}, {out = '$dir/s.svg', what = 'nmv'})"]);
@@ -319,7 +463,7 @@ SKIP: {
 # --------------------------------------------------------------- on a terminal (tmux)
 
 SKIP: {
-    skip 'tmux is not installed', 11 unless StudyTest::have_tmux();
+    skip 'tmux is not installed', 15 unless StudyTest::have_tmux();
     require "$FindBin::Bin/repl/RVTest.pm";
     my $env = RVTest::clean_env("$tmp/tty");
     my $t = RVTest->new_tmux;
@@ -353,6 +497,44 @@ SKIP: {
            . 'repeat until os.clock() - c > 0.03 s.progress(i, 40, "busy") end print("fin" .. "ished")');
     $see->(qr/busy \[█+/, 'a loop over 0.5 s shows a progress bar on a terminal');
     $see->(qr/^finished$/m, 'the loop ends');
+    # on a narrow terminal both progress bars fit in width - 1 (no wrap, no junk)
+    my $raw = sub {     # the screen as shown, wrapped lines not joined
+        open my $p, '-|', 'tmux', '-L', $t->{sock}, 'capture-pane', '-p', '-t', $t->{target} or return '';
+        local $/;
+        my $s = <$p> // '';
+        return Encode::decode('UTF-8', $s, Encode::FB_QUIET);
+    };
+    my $bar = sub {
+        my ($re, $name) = @_;
+        my ($seen, $limit) = (undef, time + $StudyTest::TIMEOUT);
+        while (!$seen && time < $limit) {
+            ($seen) = grep { /$re/ } split /\n/, $raw->();
+            select(undef, undef, undef, 0.02) unless $seen;
+        }
+        ok($seen && length($seen) <= 39, $name) or diag($raw->());
+    };
+    $t->tmux('resize-window', '-t', $t->{target}, '-x', 40, '-y', 30);
+    $t->line('io.write("\\27[H\\27[2J") s.progress(1, 1) for i = 1, 40 do local c = os.clock() '
+           . 'repeat until os.clock() - c > 0.03 s.progress(i, 40, "busy") end print("fin" .. "ished2")');
+    $bar->(qr/^busy \[[█·]+\] +\d+%$/, 'study.progress at 40 columns: the whole bar on one line of at most 39');
+    $see->(qr/^finished2$/m, 'the loop ends');
+    $t->line('io.write("\\27[H\\27[2J") vehicle():sweep{speed = {10, 200, 0.05}, ktr = {1e6, 40e6, 1e6}, '
+           . 'at = {"middle", "bogie1"}} print("swept" .. "ok")');
+    $bar->(qr/^sweep \[[█·]+\] +\d+%$/, 'the sweep\'s bar at 40 columns: one line of at most 39, like study.progress');
+    $see->(qr/^sweptok$/m, 'the long sweep ends');
+    # at 80x24 a plot sized from the terminal keeps its title on the screen
+    $t->tmux('resize-window', '-t', $t->{target}, '-x', 80, '-y', 24);
+    $t->line('io.write("\\27[H\\27[2J") plot(vehicle():psd{speed = 200})');
+    {
+        my ($scr, $limit) = ('', time + $StudyTest::TIMEOUT);
+        while (time < $limit) {
+            $scr = $raw->();
+            last if $scr =~ /^▼ peaks.*\n>/m;
+            select(undef, undef, undef, 0.03);
+        }
+        like($scr, qr/\APSD of carbody acceleration, 200 km\/h.*\n▼ peaks \[Hz\].*\n>\s*\z/s,
+             'a plot at 80x24: the title stays at the top, the prompt comes at the bottom');
+    }
     $t->start($env, 'scripts/tour.lua');
     $see->(qr/\[Enter: next step, q: quit\]/, 'the tour pauses on a terminal');
     $t->line('q');

@@ -10,7 +10,8 @@ obj is one of
   a sweep result (v:sweep{...}): one curve per combination over speed
     (opts.at and opts.what choose the point and the quantity, default the first);
   a row of numbers (t.rms.middle[1]) or several (t.rms.middle), x from opts.x
-    (e.g. t.speed), labels from opts.labels;
+    (e.g. t.speed), labels from opts.labels; the axes read "x" (or "index")
+    and "value" unless opts.xlabel, opts.ylabel name them;
   plain data {x = {...}, y = {...}, label = "...", color = "black"} or a list of such
     (color: a gnuplot colour name or "#rrggbb", for files).
 opts (all optional)
@@ -264,13 +265,15 @@ function M.figure(obj, opts)
       .. (at and (", " .. at) or "")
   elseif type(obj) == "table" and #obj > 0 and type(obj[1]) == "number" then
     -- a row of numbers, e.g. t.rms.middle[1] of a sweep (x: opts.x, e.g. t.speed)
-    fig = {series = {from_data({y = obj, x = opts.x, label = opts.label})}, log = false}
     if type(opts.x) ~= "table" and opts.x ~= nil then
       error("plot: option 'x': expected a list of numbers, got " .. type(opts.x), 0)
     end
+    fig = {series = {from_data({y = obj, x = opts.x, label = opts.label})}, log = false,
+           xlabel = opts.x and "x" or "index", ylabel = "value"}   -- options xlabel, ylabel name them
   elseif type(obj) == "table" and #obj > 0 and type(obj[1]) == "table"
          and type(obj[1][1]) == "number" and obj[1].y == nil then
-    fig = {series = {}, log = false}                 -- several rows: t.rms.middle
+    fig = {series = {}, log = false,                 -- several rows: t.rms.middle
+           xlabel = type(opts.x) == "table" and "x" or "index", ylabel = "value"}
     for i = 1, #obj do
       fig.series[i] = from_data({y = obj[i], x = opts.x,
         label = type(opts.labels) == "table" and opts.labels[i] ~= nil
@@ -595,18 +598,60 @@ local function check_lim(opts, name)
   end
 end
 
+-- A log axis bound (log10 units) on 1, 2 or 5 times a power of ten: the
+-- largest at most l (up = false) or the smallest at least l (up = true).
+local function nice125(l, up)
+  local k = floor(l)
+  local m = 10 ^ (l - k)
+  local f
+  if up then f = m <= 1 + 1e-9 and 1 or m <= 2 + 1e-9 and 2 or m <= 5 + 1e-9 and 5 or 10
+  else f = m >= 10 - 1e-9 and 10 or m >= 5 - 1e-9 and 5 or m >= 2 - 1e-9 and 2 or 1 end
+  return k + log10(f)
+end
+
+local function fmt_125(v)            -- 2e-2, 5e-3; 1, 2, 5, 10 ... plainly
+  local k = floor(log10(v) + 1e-9)
+  local m = floor(v / 10 ^ k + 0.5)
+  if k >= 0 and k <= 3 then return fmt_num(m * 10 ^ k, 1) end
+  return m .. "e" .. k
+end
+
 -- y ticks: positions (in axis units: log10 when log) and labels.
 local function yticks(fig, lo, hi, n, explicit)
   local t = {}
   if fig.log then
     if not explicit then
-      lo, hi = floor(lo + 1e-9), ceil(hi - 1e-9)
-      if hi - lo < 1 then hi = lo + 1 end
+      -- whole decades for data spanning many (a spectrum), else close to the
+      -- data on 1-2-5 bounds (an RMS over speed between 0.01 and 0.16 gets
+      -- 1e-2 ... 2e-1, not 1e-3 ... 1)
+      if hi - lo >= 3 then
+        lo, hi = floor(lo + 1e-9), ceil(hi - 1e-9)
+      else
+        lo, hi = nice125(lo, false), nice125(hi, true)
+        if hi - lo < log10(2) then hi = lo + log10(2) end
+      end
     end
     if hi - lo >= 1.5 then
-      local stride = math.max(1, ceil((floor(hi) - ceil(lo) + 1) / n))
+      local stride = math.max(1, ceil((floor(hi + 1e-9) - ceil(lo - 1e-9) + 1) / n))
       for k = ceil(lo - 1e-9), floor(hi + 1e-9) do
         if (k - ceil(lo - 1e-9)) % stride == 0 then t[#t + 1] = {k, fmt_pow(k)} end
+      end
+      -- few decades: 2 and 5 times them too, while there is room
+      if stride == 1 and #t * 3 <= n then
+        for k = floor(lo) , ceil(hi) do
+          for _, m in ipairs({2, 5}) do
+            local l = k + log10(m)
+            if l >= lo - 1e-9 and l <= hi + 1e-9 then t[#t + 1] = {l, fmt_125(m * 10 ^ k)} end
+          end
+        end
+      elseif stride == 1 and #t < n then
+        for k = floor(lo), ceil(hi) do         -- the bounds themselves, labelled
+          for _, l in ipairs({lo, hi}) do
+            if abs(l - k - log10(2)) < 1e-9 or abs(l - k - log10(5)) < 1e-9 then
+              t[#t + 1] = {l, fmt_125(10 ^ l)}
+            end
+          end
+        end
       end
     else
       local _, _, vals, step = linticks(10 ^ lo, 10 ^ hi, n, false)
@@ -678,22 +723,36 @@ local function terminal(fig, opts)
   end
   -- peaks of the spectra that have them, highest first
   local peaklist = select_peaks(fig, xlo, xhi, fig.log)
+  -- One curve: a line names the peaks marked on it -- exactly those (the
+  -- markers are chosen below, on the canvas; here only its line is kept).
   local peakline
-  if nser == 1 and #peaklist > 0 then
-    local seen, parts = {}, {}
-    for _, p in ipairs(peaklist) do
-      if #parts >= 6 then break end
-      parts[#parts + 1] = {f = p.f, text = fmt_num(p.f, 0.01)
-        .. (p.mode and (" " .. tostring(p.mode)) or "")}
-      seen[#seen + 1] = p
+  if nser == 1 and #peaklist > 0 then peakline = "▼ peaks [Hz]: " end
+  -- the text of that line for the peaks in list (highest first): every
+  -- frequency, and the modes' names of the highest ones as far as they fit
+  -- in W; nil if not even the frequencies fit
+  local function peaktext(list)
+    local named = {}
+    local function build()
+      local sorted = {}
+      for i, p in ipairs(list) do sorted[i] = p end
+      table.sort(sorted, function(a, b) return a.f < b.f end)
+      local parts = {}
+      for i, p in ipairs(sorted) do
+        parts[i] = fmt_num(p.f, 0.01) .. (named[p] and (" " .. tostring(p.mode)) or "")
+      end
+      local line = "▼ peaks [Hz]: " .. table.concat(parts, ", ")
+      return M.width(line) <= W and line or nil
     end
-    table.sort(parts, function(a, b) return a.f < b.f end)
-    peakline = "▼ peaks [Hz]: "
-    for i, p in ipairs(parts) do
-      local add = (i > 1 and ", " or "") .. p.text
-      if M.width(peakline) + M.width(add) > W then break end
-      peakline = peakline .. add
+    local line = build()
+    if not line then return nil end
+    for _, p in ipairs(list) do
+      if p.mode then
+        named[p] = true
+        local more = build()
+        if more then line = more else named[p] = nil end
+      end
     end
+    return line
   end
 
   -- vertical budget
@@ -768,23 +827,53 @@ local function terminal(fig, opts)
       end
     end
   end
-  -- peak markers with their frequency where there is room
-  local marked = 0
+  -- peak markers with their frequency: only where marker and label fit with
+  -- a blank cell between them and any other text (at 40x12 they would run
+  -- together), and on one curve only as many as its peak line can name
+  local drawn = {}
+  local function textfree(r, from, to)
+    for k = math.max(from, 1), math.min(to, c.cols) do
+      if c.text[r][k] then return false end
+    end
+    return true
+  end
   for _, p in ipairs(peaklist) do
-    if marked >= 8 then break end
+    if #drawn >= (peakline and 6 or 8) then break end
     local x, y = dx(p.f), dy(p.psd)
     if y and y >= 0 and y <= c.dh - 1 then
       local col, row = floor(x / 2) + 1, floor(y / 4) + 1
       local r = row - 1
       if r < 1 then r = row end
-      if not c.text[r][col] then
+      local lab = fmt_num(p.f, 0.01)
+      local n = M.width(lab)
+      local start                                   -- the label's first column
+      if textfree(r, col - 1, col + n + 1) and col + n <= c.cols then start = col + 1
+      elseif textfree(r, col - n - 1, col + 1) and col - n >= 1 then start = col - n end
+      local ok = start ~= nil
+      if ok then
+        for k = start, start + n - 1 do            -- the label on a blank cell only
+          if c.bits[r][k] then ok = false break end
+        end
+      end
+      if ok and peakline then
+        drawn[#drawn + 1] = p
+        ok = peaktext(drawn) ~= nil
+        drawn[#drawn] = nil
+      end
+      if ok then
         local color = palette[(p.series - 1) % #palette + 1]
         puttext(c, r, col, "▼", color, true)
-        local lab = fmt_num(p.f, 0.01)
-        if not puttext(c, r, col + 1, lab, color) then
-          puttext(c, r, col - M.width(lab), lab, color)
-        end
-        marked = marked + 1
+        puttext(c, r, start, lab, color, true)
+        drawn[#drawn + 1] = p
+      end
+    end
+  end
+  if peakline then
+    local text = #drawn > 0 and peaktext(drawn) or nil
+    for i, l in ipairs(tail) do
+      if l == peakline then
+        if text then tail[i] = text else table.remove(tail, i) end
+        break
       end
     end
   end

@@ -3,13 +3,15 @@ railvib.responses -- the RMS and NMV studies of the paper's Figures 11-18, one
 routine for both measures (scripts/fig11_14.lua and fig15_18.lua call it):
 
   responses.run(o, {what = "rms", figures = {11, 12, 13, 14}, table = 2,
-                    quoted = {middle = {[180] = 6.9}}, paper_max = {middle = 8.9}})
+                    quoted = {middle = {[180] = 6.9}}, paper_max = {middle = {value = 8.9}}})
 
   figures[1]: the measure over 10..200 km/h and ktr = 10..20 MN/m (damped rod);
   figures[2] and the table: 160, 180, 200 km/h, no rod vs ktr = 10, 15, 20 MN/m;
   figures[3]: ktr = 20 MN/m, rod with and without damping (quoted: the paper's
               percentages from its text); figures[4]: that increase over speed
-              (paper_max: the largest increase the text gives).
+              (paper_max: the largest increase the text gives, {value =, note =}).
+  CSV (--csv DIR): figF1_damped/_none (the sweeps), figF2a/b, tableT, figF3,
+  figF4_sweep (damped and undamped over speed), figF4_increase, figF4_max.
 ]]
 local study = require("railvib.study")
 
@@ -59,18 +61,19 @@ function responses.run(o, spec)
   local three = study.paper.speeds
   local t = vehicle():sweep{speed = {values = three}, case = {values = {"none", "damped"}},
                             ktr = {values = study.paper.ktr}, at = points, what = {what}}
-  local rows, csv = {}, {}
+  local rows, csv, marks = {}, {}, {}
   for _, at in ipairs(points) do
     for j, speed in ipairs(three) do
       local base = study.row(t, what, at, {case = "none"})[j]
       local r = {at, speed, show(base)}
       for i, ktr in ipairs(study.paper.ktr) do
-        local ours = study.pct(study.row(t, what, at, {case = "damped", ktr = ktr})[j], base)
+        local val = study.row(t, what, at, {case = "damped", ktr = ktr})[j]
+        local ours = study.pct(val, base)
         local paper = study.paper["table" .. spec.table][at][speed][i]
-        local diff, rel, far = study.compare(paper, ours, "pct")
-        r[#r + 1] = string.format("%6.2f/%6.2f%s", paper, ours, far and " *" or "  ")
-        csv[#csv + 1] = {at, speed, ktr, base, study.row(t, what, at, {case = "damped", ktr = ktr})[j],
-                         paper, ours, diff}
+        local diff, rel, _, mark = study.compare(paper, ours, "pct")
+        for ch in mark:gmatch(".") do marks[ch] = true end
+        r[#r + 1] = string.format("%6.2f/%6.2f%-2s", paper, ours, mark)
+        csv[#csv + 1] = {at, speed, ktr, base, val, paper, ours, diff, rel, mark}
       end
       rows[#rows + 1] = r
     end
@@ -78,49 +81,99 @@ function responses.run(o, spec)
   study.section(string.format("Figure %d and Table %d -- increase of the %s due to the rod [%%], paper / railvib",
     F[2], spec.table, W))
   study.table{head = {"point", "km/h", "no rod" .. (what == "rms" and " [m/s²]" or ""), "ktr = 10 MN/m",
-    "ktr = 15", "ktr = 20"}, rows = rows,
-    note = string.format("* the %s values differ by more than %d %% from the paper's", W, study.tolerance)}
+    "ktr = 15", "ktr = 20"}, rows = rows, note = study.legend(W .. " values")}
   study.csv(o, "table" .. spec.table, {"point", "speed_kmh", "ktr", what .. "_none", what .. "_damped", "paper_pct",
-    "railvib_pct", "diff_points"}, csv)
+    "railvib_pct", "diff_points", "rel_pct", "mark"}, csv)
+  -- the figure: the measure at the three speeds, no rod and the three stiffnesses
+  for i, at in ipairs(points) do
+    local curves = {{x = three, y = study.row(t, what, at, {case = "none"}), label = "no rod"}}
+    local fcsv = {}
+    for _, ktr in ipairs(study.paper.ktr) do
+      curves[#curves + 1] = {x = three, y = study.row(t, what, at, {case = "damped", ktr = ktr}),
+                             label = string.format("ktr = %g MN/m", ktr / 1e6)}
+    end
+    for j, speed in ipairs(three) do
+      fcsv[j] = {speed}
+      for k = 1, #curves do fcsv[j][k + 1] = curves[k].y[j] end
+    end
+    local letter = ("ab"):sub(i, i)
+    study.csv(o, "fig" .. F[2] .. letter, {"speed_kmh", "none", "ktr10", "ktr15", "ktr20"}, fcsv)
+    study.figure(o, "fig" .. F[2] .. letter, curves, {title = string.format("%s, %s",
+      W, study.points[at]), xlabel = "velocity [km/h]", ylabel = unit, points = true})
+  end
 
   -- Figure 13/17: ktr = 20 MN/m with and without damping at the three speeds.
   local t13 = vehicle{ktr = 20e6}:sweep{speed = {values = three},
     case = {values = {"none", "damped", "undamped"}}, at = points, what = {what}}
   local quoted = spec.quoted
-  rows = {}
+  rows, csv = {}, {}
+  local marks13 = {}
   for _, at in ipairs(points) do
     for j, speed in ipairs(three) do
+      local n = study.row(t13, what, at, {case = "none"})[j]
       local d = study.row(t13, what, at, {case = "damped"})[j]
       local u = study.row(t13, what, at, {case = "undamped"})[j]
-      rows[#rows + 1] = {at, speed, show(study.row(t13, what, at, {case = "none"})[j]), show(d), show(u),
-        study.f(study.pct(u, d), 2), quoted[at][speed] or ""}
+      local inc, paper = study.pct(u, d), quoted[at][speed]
+      local mark = ""
+      if paper then
+        mark = select(4, study.compare(paper, inc, "pct"))
+        for ch in mark:gmatch(".") do marks13[ch] = true end
+      end
+      rows[#rows + 1] = {at, speed, show(n), show(d), show(u), study.f(inc, 2),
+        paper and study.f(paper, 2) or "", mark}
+      csv[#csv + 1] = {at, speed, n, d, u, inc, paper, mark}
     end
   end
   study.section(string.format("Figure %d -- %s, ktr = 20 MN/m, with and without rod damping", F[3], unit))
-  study.table{head = {"point", "km/h", "no rod", "damped", "undamped", "increase [%]", "paper [%]"},
-              rows = rows}
+  study.table{head = {"point", "km/h", "no rod", "damped", "undamped", "increase [%]", "paper [%]", ""},
+              rows = rows, note = (marks13["*"] or marks13["+"]) and study.legend(W .. " values") or nil}
   study.csv(o, "fig" .. F[3], {"point", "speed_kmh", "none", "damped", "undamped", "increase_pct",
-    "paper_pct"}, rows)
+    "paper_pct", "mark"}, csv)
+  for i, at in ipairs(points) do
+    local curves = {}
+    for _, c in ipairs({{"none", "no rod"}, {"damped", "damped rod"}, {"undamped", "undamped rod"}}) do
+      curves[#curves + 1] = {x = three, y = study.row(t13, what, at, {case = c[1]}), label = c[2]}
+    end
+    study.figure(o, "fig" .. F[3] .. ("ab"):sub(i, i), curves, {title = string.format(
+      "%s, %s, ktr = 20 MN/m", W, study.points[at]), xlabel = "velocity [km/h]", ylabel = unit,
+      points = true})
+  end
 
   -- Figure 14/18: that increase over the whole speed range.
   local t14 = vehicle{ktr = 20e6}:sweep{speed = sgrid, case = {values = {"damped", "undamped"}},
                                         at = points, what = {what}}
+  if o.csv then t14:csv(o.csv .. "/fig" .. F[4] .. "_sweep.csv") end
   local curves, paper_max = {}, spec.paper_max
-  rows = {}
+  local marks14 = {}
+  rows, csv = {}, {}
+  local inccsv = {}
   for _, at in ipairs(points) do
     local d, u = study.row(t14, what, at, {case = "damped"}), study.row(t14, what, at, {case = "undamped"})
     local inc, best = {}, 1
     for j = 1, #speeds do
       inc[j] = study.pct(u[j], d[j])
       if inc[j] > inc[best] then best = j end
+      inccsv[#inccsv + 1] = {at, speeds[j], d[j], u[j], inc[j]}
     end
     curves[#curves + 1] = {x = speeds, y = inc, label = study.points[at]}
-    rows[#rows + 1] = {at, paper_max[at], study.f(inc[best], 2), speeds[best]}
+    local pm = paper_max[at]
+    local mark = select(4, study.compare(pm.value, inc[best], "pct"))
+    for ch in mark:gmatch(".") do marks14[ch] = true end
+    rows[#rows + 1] = {at, (pm.note and "~" or "") .. study.f(pm.value, 2), study.f(inc[best], 2),
+                       speeds[best], mark}
+    csv[#csv + 1] = {at, pm.value, pm.note or "", inc[best], speeds[best], mark}
   end
   study.section(string.format("Figure %d -- largest %s increase without damping (ktr = 20 MN/m), 10-200 km/h",
     F[4], W))
-  study.table{head = {"point", "paper [%]", "railvib [%]", "at km/h"}, rows = rows}
-  study.csv(o, "fig" .. F[4] .. "_max", {"point", "paper_pct", "railvib_pct", "speed_kmh"}, rows)
+  local note = {}
+  if o.quick then note[#note + 1] = string.format("(--quick: on a coarse grid, every %g km/h)", sgrid[3]) end
+  if marks14["*"] or marks14["+"] then note[#note + 1] = study.legend(W .. " values") end
+  study.table{head = {"point", "paper [%]", "railvib [%]", "at km/h", ""}, rows = rows,
+              note = #note > 0 and table.concat(note, "\n") or nil}
+  study.csv(o, "fig" .. F[4] .. "_max", {"point", "paper_pct", "paper_note", "railvib_pct", "speed_kmh",
+    "mark"}, csv)
+  study.csv(o, "fig" .. F[4] .. "_increase", {"point", "speed_kmh", what .. "_damped", what .. "_undamped",
+    "increase_pct"}, inccsv)
   study.figure(o, "fig" .. F[4], curves, {title = string.format(
     "Increase of the %s without rod damping, ktr = 20 MN/m", W),
     xlabel = "velocity [km/h]", ylabel = string.format("increase of %s [%%]", W)})

@@ -5,14 +5,18 @@ percentages, the paper's published numbers and a progress line.
 
   local study = require("railvib.study")
   local o = study.args(arg, "fig06_07", "Figures 6 and 7: PSD at 200 km/h")
-      -- o.csv, o.plot (folders or nil), o.fmt, o.quick, o.term
+      -- o.csv, o.plot (folders or nil), o.fmt, o.quick, o.term; a 4th argument
+      -- {plot = false} refuses --plot and the formats (a script without figures)
   study.section("Figure 6")                         -- a heading
   study.table{head = {"case", "f [Hz]"}, rows = {{"none", 1.175}}, note = "..."}
   study.csv(o, "fig06a", {"f_Hz", "psd"}, rows)     -- only with --csv DIR
   study.figure(o, "fig06a", spectra, {xlim = {0, 20}}) -- terminal and/or --plot DIR
   study.f(x, 3), study.e(x)  -- 3 decimals; scientific
   study.pct(a, b)            -- 100 (a/b - 1), the paper's "increase"
-  study.compare(paper, ours, "pct") -> difference, relative %, far (> study.tolerance)
+  study.compare(paper, ours, "pct") -> difference, relative %, far, mark
+      -- mark "*": the quantities differ by > study.tolerance %; "+": an
+      -- increase differs by > study.inc_tolerance % and > study.inc_points
+  study.legend("RMS values") -- the two lines explaining those marks
   study.gc(v, speed, at, f)  -- the PSD of acceleration at one frequency
   study.peak(s, "bending", 8) -- the highest peak of s that belongs to that mode
   study.row(t, "rms", "middle", {ktr = 20e6}) -- one curve of a sweep result
@@ -45,8 +49,11 @@ end
 study.isatty = isatty
 
 -- Parse the script's arguments; exits with status 2 on a usage error.
-function study.args(argv, name, what)
+-- allow.plot = false: the script draws no figures, so --plot, --png, --svg
+-- and --pdf are usage errors rather than options that silently do nothing.
+function study.args(argv, name, what, allow)
   argv = argv or {}
+  allow = allow or {}
   local o = {quick = os.getenv("RAILVIB_QUICK") == "1", fmt = nil, name = name}
   local i = 1
   local function fail(msg)
@@ -56,7 +63,9 @@ function study.args(argv, name, what)
   end
   while i <= #argv do
     local a = argv[i]
-    if a == "--csv" or a == "--plot" then
+    if allow.plot == false and (a == "--plot" or a == "--png" or a == "--svg" or a == "--pdf") then
+      fail(a .. ": this script draws no figures (only --csv DIR writes files)")
+    elseif a == "--csv" or a == "--plot" then
       local d = argv[i + 1]
       if not d or d:sub(1, 2) == "--" then fail(a .. " needs a folder") end
       o[a:sub(3)] = d
@@ -108,13 +117,30 @@ end
 -- How far railvib's value lies from the paper's, and whether that is more
 -- than a few percent.  For increases (kind "pct"), compare the quantities
 -- themselves: (1 + ours) / (1 + paper) - 1; for the rest ours / paper - 1.
-study.tolerance = 3
+-- That alone hides a small increase read wrongly (6.59 % vs 4.57 % is 2 %
+-- apart in the quantity), so an increase is also marked when it differs by
+-- more than study.inc_tolerance % relative and more than study.inc_points.
+-- Returns diff, rel, far (either criterion), mark ("*", "+", "*+" or "").
+study.tolerance, study.inc_tolerance, study.inc_points = 3, 10, 1
 function study.compare(paper, ours, kind)
   local rel
   if kind == "pct" then rel = 100 * ((100 + ours) / (100 + paper) - 1)
   else rel = 100 * (ours / paper - 1) end
   local diff = kind == "pct" and (ours - paper) or rel
-  return diff, rel, math.abs(rel) > study.tolerance
+  local star = math.abs(rel) > study.tolerance
+  local plus = kind == "pct" and math.abs(ours - paper) > study.inc_points
+    and math.abs(ours - paper) > study.inc_tolerance / 100 * math.abs(paper)
+  if not (ours == ours) then star = true end          -- nothing found: always marked
+  local mark = (star and "*" or "") .. (plus and "+" or "")
+  return diff, rel, mark ~= "", mark
+end
+
+-- The legend of the marks study.compare gives (what the quantities are:
+-- "RMS values", or nil for "quantities").
+function study.legend(what)
+  return string.format("* the %s differ by > %g %%\n"
+    .. "+ the increase differs by > %g %% and > %g point", what or "quantities",
+    study.tolerance, study.inc_tolerance, study.inc_points)
 end
 
 ---------------------------------------------------------------- output
@@ -234,17 +260,29 @@ end
 
 -- A progress line on stderr: only on a terminal, and only once the loop has
 -- run for half a second (quick loops show nothing).  Call with i = 1 .. n.
-local progress_tty, progress_start
+-- The bar fits the terminal (at most width - 1 columns: a wrapped line
+-- leaves junk); the sweep's own bar (src/lua/rvl_sweep.c) looks the same.
+local progress_tty, progress_start, progress_cols
 function study.progress(i, n, what)
   if progress_tty == nil then progress_tty = isatty(2) end
   if not progress_tty then return end
-  if i <= 1 or not progress_start then progress_start = os.clock() end
+  if i <= 1 or not progress_start then
+    progress_start = os.clock()
+    progress_cols = (plotmod.term_size())
+  end
   if os.clock() - progress_start < 0.5 and i < n then return end
   if i >= n and os.clock() - progress_start < 0.5 then return end
-  local w = 30
-  local k = math.floor(w * i / n + 0.5)
-  io.stderr:write(string.format("\r%s [%s%s] %3d%%", what or "", string.rep("█", k),
-    string.rep("·", w - k), math.floor(100 * i / n + 0.5)))
+  local label = what and what ~= "" and (what .. " ") or ""
+  local room = (progress_cols or 80) - 1 - plotmod.width(label) - #"[] 100%"
+  local w = math.min(30, room)
+  local pct = math.floor(100 * i / n + 0.5)
+  if w < 4 then
+    io.stderr:write(string.format("\r%3d%%", pct))
+  else
+    local k = math.floor(w * i / n + 0.5)
+    io.stderr:write(string.format("\r%s[%s%s] %3d%%", label, string.rep("█", k),
+      string.rep("·", w - k), pct))
+  end
   if i >= n then io.stderr:write("\r\27[K") end
   io.stderr:flush()
 end

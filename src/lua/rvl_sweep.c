@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#include <sys/ioctl.h>
 #include <lua.h>
 #include <lauxlib.h>
 #include "rvl.h"
@@ -152,22 +153,42 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The bar fits the terminal (a line that wraps leaves junk behind): at most
+** width - 1 columns, width from stderr's window (80 when unknown); the same
+** look as study.progress in lua/railvib/study.lua ("█" done, "·" to go). */
 static void drawbar(progress *pr, double frac) {
-  char bar[41];
-  int w = 40, k = (int)(frac * w + 0.5);
-  if (k > w) k = w;
-  if (k < 0) k = 0;
-  memset(bar, '#', (size_t)k);
-  memset(bar + k, '.', (size_t)(w - k));
-  bar[w] = '\0';
-  fprintf(stderr, "\rsweep [%s] %3d%%", bar, (int)(frac * 100 + 0.5));
+  static const char full[] = "\u2588", todo[] = "\u00b7";
+  char line[40 * 3 + 32];
+  struct winsize ws;
+  int cols = 80, w, k, pct;
+  size_t n = 0;
+  if (!(frac >= 0)) frac = 0;                      /* NaN too: no UB in the casts */
+  if (frac > 1) frac = 1;
+  pct = (int)(frac * 100 + 0.5);
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0) cols = ws.ws_col;
+  w = cols - 1 - (int)strlen("sweep [] 100%");   /* room left for the bar itself */
+  if (w > 40) w = 40;
+  k = (int)(frac * w + 0.5);
+  if (w < 4) {                                     /* too narrow for a bar */
+    if (cols - 1 < 5) return;
+    fprintf(stderr, "\r%3d%%", pct);
+  } else {
+    for (int i = 0; i < w; i++) {
+      const char *c = i < k ? full : todo;
+      size_t len = strlen(c);
+      memcpy(line + n, c, len);
+      n += len;
+    }
+    line[n] = '\0';
+    fprintf(stderr, "\rsweep [%s] %3d%%", line, pct);
+  }
   fflush(stderr);
   pr->shown = 1;
 }
 
 static void clearbar(progress *pr) {
   if (pr->shown) {
-    fprintf(stderr, "\r%60s\r", "");
+    fputs("\r\033[K", stderr);      /* the bar fits one line: clear it */
     fflush(stderr);
   }
   pr->shown = 0;
