@@ -135,9 +135,10 @@ Example:
 add("peaks", "the peaks of a spectrum", [[
 s:peaks()  ->  list of {f = Hz, psd =, mode = name, mode_f = Hz}, the local
 maxima of the sampled PSD refined by Brent's method, each with the damped mode
-it belongs to: the nearest one within 15 % of that mode's frequency or 0.5 Hz,
-whichever is wider.  A peak farther than that from every mode (a lobe of the
-wheelbase filter, say at 30 Hz) has mode = nil and mode_f = nil.
+it belongs to: the nearest of the modes that move this point (of two modes a
+few hundredths of a hertz apart, the one contributing more here), if within
+15 % of that mode's frequency or 0.5 Hz, whichever is wider.  Otherwise (a
+lobe of the wheelbase filter, say at 30 Hz) mode = nil and mode_f = nil.
 s:peaks{min = share}  drops the peaks below share times the highest one
 (share in [0, 1]; e.g. min = 1e-3 keeps those within 30 dB of the top).
 Prints as a table; p:csv(path) writes it.

@@ -121,7 +121,7 @@ types.modes = records("modes", {
 types.peaks = records("peaks", {
   {key = "f", title = "f (Hz)", fmt = "%.4f"},
   {key = "psd", title = "psd ((m/s^2)^2 s/rad)", fmt = "%.5g"},
-  {key = "mode", title = "nearest mode"},
+  {key = "mode", title = "mode"},
   {key = "mode_f", title = "mode f (Hz)", fmt = "%.4f"},
 })
 

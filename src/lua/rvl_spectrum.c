@@ -279,20 +279,15 @@ static int h_at(lua_State *L) {
   return 4;
 }
 
-/* The mode a peak at f Hz belongs to: the nearest one within 15 % of its
-** frequency or 0.5 Hz, whichever is wider; -1 if none is that close (a
-** wheelbase-filter lobe at 30 Hz is no bogie mode's). */
-static int peakmode(const rv_modes *ms, double f) {
-  int best = -1;
-  double bestd = 0;
-  for (int i = 0; ms && i < ms->n; i++) {
-    double fm = ms->mode[i].f, d = fabs(f - fm);
-    if (d <= fmax(RVL_PEAK_REL * fm, RVL_PEAK_ABS) && (best < 0 || d < bestd)) {
-      best = i;
-      bestd = d;
-    }
-  }
-  return best;
+/* The core's mode for a peak at f Hz (the nearest that reaches the point,
+** the stronger of a close pair), kept only when it is within 15 % of its
+** frequency or 0.5 Hz, whichever is wider: a wheelbase-filter lobe at 30 Hz
+** is no bogie mode's.  -1 for none. */
+static int peakmode(const rv_modes *ms, int md, double f) {
+  double fm;
+  if (ms == NULL || md < 0 || md >= ms->n) return -1;
+  fm = ms->mode[md].f;
+  return fabs(f - fm) <= fmax(RVL_PEAK_REL * fm, RVL_PEAK_ABS) ? md : -1;
 }
 
 /* s:peaks{min =}: the local maxima, refined, with the mode each belongs to;
@@ -329,7 +324,7 @@ static int s_peaks(lua_State *L) {
   lua_createtable(L, (int)np, 0);
   for (size_t i = 0; i < np; i++) {
     double f = pk[i].omega / TWO_PI;
-    int md = peakmode(msp, f);
+    int md = peakmode(msp, pk[i].mode, f);
     if (min > 0 && pk[i].psd < min * top) continue;
     lua_createtable(L, 0, 4);
     lua_pushnumber(L, f);          lua_setfield(L, -2, "f");

@@ -211,5 +211,5 @@ do
   T.err(function() s:peaks{min = 2} end, "peaks: option 'min': expected a number in [0, 1]", "min = 2")
   T.err(function() s:peaks{min = 0 / 0} end, "peaks: option 'min': expected a number in [0, 1]", "min = nan")
   local txt = tostring(pk)
-  T.ok(txt:find("nearest mode", 1, true), "peaks still print as a table")
+  T.ok(txt:find("mode f (Hz)", 1, true), "peaks still print as a table")
 end

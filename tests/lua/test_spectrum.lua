@@ -73,7 +73,7 @@ do
   local pn = vehicle{case = "none"}:psd{speed = 200, at = "bogie1"}:peaks()
   T.ok(find(pn, 1.46, 0.03), "no rod: carbody pitch near 1.46 Hz")
   local txt = tostring(pk)
-  T.ok(txt:find("f (Hz)", 1, true) and txt:find("nearest mode", 1, true), "peaks print as a table")
+  T.ok(txt:find("f (Hz)", 1, true) and txt:find("mode f (Hz)", 1, true), "peaks print as a table")
   pk:csv(T.tmp .. "/peaks.csv")
   T.ok((T.readfile(T.tmp .. "/peaks.csv") or ""):find("^f,psd,mode,mode_f\n"), "peaks:csv")
 end
