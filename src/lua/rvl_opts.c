@@ -2,6 +2,7 @@
 ** rvl_opts.c -- reading and checking the options shared by the responses.
 */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <lua.h>
 #include <lauxlib.h>
@@ -199,4 +200,18 @@ void rvl_pushpoint(lua_State *L, const rvl_point *pt) {
   if (pt->name) lua_pushstring(L, pt->name);
   else if (pt->x == floor(pt->x) && fabs(pt->x) < 1e15) lua_pushinteger(L, (lua_Integer)pt->x);
   else lua_pushnumber(L, pt->x);
+}
+
+void rvl_opt_response(lua_State *L, const char *fn, rvl_respopts *o) {
+  static const char *const allowed[] = {"speed", "at", "track", "band", "df", NULL};
+  char example[64];
+  snprintf(example, sizeof example, "v:%s{speed = 200, at = \"middle\"}", fn);
+  if (!rvl_checkopts(L, 2, fn, example, allowed, NULL))
+    luaL_error(L, "%s: expected a table of options, e.g. %s", fn, example);
+  lua_settop(L, 2);
+  lua_getfield(L, 2, "speed"); o->kmh = rvl_opt_speed(L, -1, fn, 1);
+  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, fn, &o->track);
+  lua_getfield(L, 2, "band");  rvl_opt_band(L, -1, fn, &o->fmin, &o->fmax);
+  lua_getfield(L, 2, "df");    o->df = rvl_opt_df(L, -1, fn, o->fmin, o->fmax);
+  lua_settop(L, 2);
 }

@@ -39,6 +39,15 @@ rv_status rvl_point_resolve(const rvl_point *pt, const rv_model *m, double *x,
 /* Push a point as given: its name or its position. */
 void rvl_pushpoint(lua_State *L, const rvl_point *pt);
 
+/* The options of v:rms, v:nmv, v:psd and v:frf, in the table at index 2
+** (which may hold only speed, at, track, band and df): all but 'at', which
+** the caller reads as one point or a list.  Leaves the stack at 2 slots. */
+typedef struct rvl_respopts {
+  double kmh, fmin, fmax, df;
+  rv_track track;
+} rvl_respopts;
+void rvl_opt_response(lua_State *L, const char *fn, rvl_respopts *o);
+
 /* The number of samples of [fmin, fmax] at spacing df, fmax included when
 ** it falls on the grid (to rounding). */
 size_t rvl_nsamples(double fmin, double fmax, double df);

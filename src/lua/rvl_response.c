@@ -56,26 +56,19 @@ static int v_modes(lua_State *L) {
 }
 
 static int responsefn(lua_State *L, const char *fn, int nmv) {
-  static const char *const allowed[] = {"speed", "at", "track", "band", "df", NULL};
   rvl_vehicle *v = rvl_checkvehicle(L, 1, fn);
   const rv_model *m;
   rvl_point pts[RVL_MAXPOINTS];
   double x[RVL_MAXPOINTS], out[RVL_MAXPOINTS], kmh, fmin, fmax;
+  rvl_respopts o;
   rv_track t;
   size_t n;
   rv_prep *pp;
   rv_error e = {RV_OK, ""};
-  char example[64];
-  snprintf(example, sizeof example, "v:%s{speed = 200, at = \"middle\"}", fn);
-  if (!rvl_checkopts(L, 2, fn, example, allowed, NULL))
-    return luaL_error(L, "%s: expected a table of options, e.g. %s", fn, example);
-  lua_settop(L, 2);
+  rvl_opt_response(L, fn, &o);     /* rms and nmv accept df and ignore it */
+  kmh = o.kmh; fmin = o.fmin; fmax = o.fmax; t = o.track;
   m = rvl_vehicle_model(L, v, fn);
-  lua_getfield(L, 2, "speed"); kmh = rvl_opt_speed(L, -1, fn, 1);
   lua_getfield(L, 2, "at");    n = rvl_opt_points(L, -1, fn, m, pts);
-  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, fn, &t);
-  lua_getfield(L, 2, "band");  rvl_opt_band(L, -1, fn, &fmin, &fmax);
-  lua_getfield(L, 2, "df");    (void)rvl_opt_df(L, -1, fn, fmin, fmax);
   for (size_t i = 0; i < n; i++) x[i] = pts[i].x;
   pp = rvl_vehicle_prep(L, v, fmin, fmax, fn);
   if (rv_prep_eval(pp, kmh, &t, n, x, nmv ? NULL : out, nmv ? out : NULL, &e) != RV_OK)

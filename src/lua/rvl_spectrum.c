@@ -65,27 +65,20 @@ void rvl_pushlabel(lua_State *L, const rv_params *p) {
 
 /* v:psd{} and v:frf{}: the shared part */
 static int make(lua_State *L, int kind) {
-  static const char *const allowed[] = {"speed", "at", "track", "band", "df", NULL};
   const char *fn = kind == K_PSD ? "psd" : "frf";
   rvl_vehicle *v = rvl_checkvehicle(L, 1, fn);
   const rv_model *m;
   rvl_point at;
+  rvl_respopts o;
   rv_track t;
   double kmh, fmin, fmax, df;
   size_t n, ncol = kind == K_PSD ? 2 : 3;
   sampled *s;
   rv_error e = {RV_OK, ""};
-  char example[64];
-  snprintf(example, sizeof example, "v:%s{speed = 200, at = \"middle\"}", fn);
-  if (!rvl_checkopts(L, 2, fn, example, allowed, NULL))
-    return luaL_error(L, "%s: expected a table of options, e.g. %s", fn, example);
-  lua_settop(L, 2);
+  rvl_opt_response(L, fn, &o);
+  kmh = o.kmh; fmin = o.fmin; fmax = o.fmax; df = o.df; t = o.track;
   m = rvl_vehicle_model(L, v, fn);
-  lua_getfield(L, 2, "speed"); kmh = rvl_opt_speed(L, -1, fn, 1);
   lua_getfield(L, 2, "at");    rvl_opt_point(L, -1, fn, m, &at);
-  lua_getfield(L, 2, "track"); rvl_opt_track(L, -1, fn, &t);
-  lua_getfield(L, 2, "band");  rvl_opt_band(L, -1, fn, &fmin, &fmax);
-  lua_getfield(L, 2, "df");    df = rvl_opt_df(L, -1, fn, fmin, fmax);
   lua_settop(L, 2);
   n = rvl_nsamples(fmin, fmax, df);
   s = lua_newuserdatauv(L, sizeof *s + ncol * n * sizeof(double), NUV);
