@@ -85,7 +85,7 @@ for i = 1, #list do
   end
 end
 study.csv(o, "tour_peaks", {"f_Hz", "psd", "mode", "mode_f_Hz"}, csv)
-study.table{head = {"peak f [Hz]", "PSD", "nearest mode", "its f [Hz]"}, rows = rows,
+study.table{head = {"peak f [Hz]", "PSD", "mode", "its f [Hz]"}, rows = rows,
             note = "A peak lies near a mode, not on it: the track input is shaped by the wheelbases."}
 
 -- 4 ------------------------------------------------------------------------
