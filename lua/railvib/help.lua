@@ -290,10 +290,11 @@ Example:
 add("railvib", "the library table", [[
 railvib.version, railvib.paramnames, railvib.settable (the names vehicle{},
 v:copy{} and v:set{} accept, besides case), railvib.options (option names per
-method), railvib.enums (the strings options take), railvib.limits, railvib.vehicle_methods (add your own methods), railvib.ha/hb/
-hab, railvib.track_psd, railvib.comfort, railvib.paraminfo(), railvib.paramdoc,
-railvib.pretty (format, columns), railvib.repl_print, railvib.addhelp,
-railvib.sleep.
+method), railvib.enums (the strings options take), railvib.limits,
+railvib.vehicle_methods (add your own methods), railvib.ha/hb/hab,
+railvib.track_psd, railvib.comfort, railvib.shape, railvib.paraminfo(),
+railvib.paramdoc, railvib.pretty (format, columns), railvib.repl_print,
+railvib.addhelp, railvib.sleep.
 
 Example:
   function railvib.vehicle_methods.bending(v) return v.fc end

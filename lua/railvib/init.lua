@@ -78,6 +78,23 @@ end
 
 ---------------------------------------------------------------- result types
 
+-- The cells of a CSV: one row per record, one cell per column key.
+local function cells(list, cols, get)
+  local out = {}
+  for i, r in ipairs(list) do
+    local row = {}
+    for j, c in ipairs(cols) do
+      local v = get(r, c.key)
+      row[j] = v == nil and "" or v
+    end
+    out[i] = row
+  end
+  return out
+end
+
+local function field(r, k) if type(r) == "table" then return rawget(r, k) end end
+local function index(r, k) return r[k] end
+
 local function numfmt(f) return function(v) return fmt(f, v) end end
 local function g6(v) return fmt("%.6g", v) end
 
@@ -87,17 +104,9 @@ local function records(kind, cols, head)
   function methods.csv(self, path)
     checkself("csv", self, kind)
     checkpath("csv", path)
-    local header, rows = {}, {}
+    local header = {}
     for j, c in ipairs(cols) do header[j] = c.key end
-    for i, r in ipairs(self) do
-      local row = {}
-      for j, c in ipairs(cols) do
-        local v = type(r) == "table" and rawget(r, c.key)
-        row[j] = v == nil and "" or v
-      end
-      rows[i] = row
-    end
-    writecsv("csv", path, header, rows, 2)
+    writecsv("csv", path, header, cells(self, cols, field), 2)
     return self
   end
   mt.__index = methods
@@ -204,17 +213,12 @@ do
     checkself("csv", self, "sweep")
     checkpath("csv", path)
     local list, cols = rows(self)
-    local header, out = {}, {}
+    local header = {}
     for j, c in ipairs(cols) do
       header[j] = c.what and (c.what .. "_" .. pointname(c.at)) or
                   (c.key == "speed" and "speed_kmh" or c.key)
     end
-    for i, r in ipairs(list) do
-      local row = {}
-      for j, c in ipairs(cols) do row[j] = r[c.key] == nil and "" or r[c.key] end
-      out[i] = row
-    end
-    writecsv("csv", path, header, out, 2)
+    writecsv("csv", path, header, cells(list, cols, index), 2)
     return self
   end
   types.sweep = mt

@@ -13,6 +13,38 @@ static double psd_at(rv_case c, double ktr, double x_mid, double f) {
   return rv_response_psd(&r, W(f));
 }
 
+/* The reference vehicle's PSD at 200 km/h, 0-20 Hz every 0.01 Hz, and its
+** peaks with their modes. */
+enum { NS = 2001, NPK = 64 };
+typedef struct sampled {
+  rv_model m;
+  rv_modes ms;
+  rv_response r;
+  double om[NS], ps[NS];
+  rv_peak pk[NPK];
+  size_t np;
+} sampled;
+
+static void sample(sampled *s, rv_case c, int middle) {
+  rv_track t = rv_track_good();
+  rv_error e;
+  ref_model(&s->m, c, 10e6);
+  assert_int_equal(rv_modes_compute(&s->m, &s->ms, &e), RV_OK);
+  assert_int_equal(rv_response_init(&s->r, &s->m, 200, &t, middle ? s->m.p.lc / 2 : s->m.lc1, &e),
+                   RV_OK);
+  for (int i = 0; i < NS; i++) s->om[i] = W(0.01 * i);
+  assert_int_equal(rv_response_psd_grid(&s->r, s->om, NS, s->ps, &e), RV_OK);
+  assert_int_equal(rv_response_peaks(&s->r, &s->ms, s->om, s->ps, NS, s->pk, NPK, &s->np, &e),
+                   RV_OK);
+  assert_true(s->np <= NPK);
+}
+
+/* The name of peak k's mode; every peak here has one. */
+static const char *peak_mode(const sampled *s, size_t k) {
+  assert_true(s->pk[k].mode >= 0 && s->pk[k].mode < s->ms.n);
+  return s->ms.mode[s->pk[k].mode].name;
+}
+
 static void psd_is_G_times_frf_squared(void **state) {
   rv_model m;
   rv_response r;
@@ -44,43 +76,31 @@ static void increase_at_8_hz(void **state) {
 }
 
 static void peaks_are_found_refined_and_named(void **state) {
-  rv_model m;
-  rv_modes ms;
-  rv_response r;
-  rv_track t = rv_track_good();
+  static sampled s;
   rv_error e;
-  enum { N = 2001 };
-  static double om[N], ps[N];
-  rv_peak pk[64];
-  size_t np;
   int bounce = 0, bending = 0, pitch = 0;
   (void)state;
-  ref_model(&m, RV_CASE_DAMPED, 10e6);
-  assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
-  assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
-  for (int i = 0; i < N; i++) om[i] = W(0.01 * i);
-  assert_int_equal(rv_response_psd_grid(&r, om, N, ps, &e), RV_OK);
-  assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
-  assert_true(np >= 4 && np <= 64);
-  for (size_t k = 0; k < np; k++) {
-    double f = pk[k].omega / W(1);
+  sample(&s, RV_CASE_DAMPED, 1);
+  assert_true(s.np >= 4);
+  for (size_t k = 0; k < s.np; k++) {
+    double f = s.pk[k].omega / W(1);
     size_t i = (size_t)(f / 0.01 + 0.5);
-    assert_true(pk[k].psd >= ps[i]);                      /* refined beyond the grid */
-    assert_near(rv_response_psd(&r, pk[k].omega * (1 + 1e-5)), pk[k].psd, 1e-6 * pk[k].psd);
-    if (fabs(f - 1.14) < 0.05) bounce = !strcmp(ms.mode[pk[k].mode].name, "carbody bounce");
-    if (fabs(f - 8.08) < 0.1) bending = !strcmp(ms.mode[pk[k].mode].name, "carbody bending");
-    if (fabs(f - 9.54) < 0.1) pitch = strstr(ms.mode[pk[k].mode].name, "bogie pitch") != NULL;
+    assert_true(s.pk[k].psd >= s.ps[i]);                  /* refined beyond the grid */
+    assert_near(rv_response_psd(&s.r, s.pk[k].omega * (1 + 1e-5)), s.pk[k].psd, 1e-6 * s.pk[k].psd);
+    if (fabs(f - 1.14) < 0.05) bounce = !strcmp(peak_mode(&s, k), "carbody bounce");
+    if (fabs(f - 8.08) < 0.1) bending = !strcmp(peak_mode(&s, k), "carbody bending");
+    if (fabs(f - 9.54) < 0.1) pitch = strstr(peak_mode(&s, k), "bogie pitch") != NULL;
   }
   assert_true(bounce && bending && pitch);
   /* a too-small output still counts them all */
   {
     size_t np2;
-    assert_int_equal(rv_response_peaks(&r, NULL, om, ps, N, pk, 1, &np2, &e), RV_OK);
-    assert_int_equal(np2, np);
-    assert_int_equal(pk[0].mode, -1);
+    assert_int_equal(rv_response_peaks(&s.r, NULL, s.om, s.ps, NS, s.pk, 1, &np2, &e), RV_OK);
+    assert_int_equal(np2, s.np);
+    assert_int_equal(s.pk[0].mode, -1);
   }
-  om[5] = om[4];
-  assert_error(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_EINVAL, &e, "ascending", NULL);
+  s.om[5] = s.om[4];
+  assert_error(rv_response_peaks(&s.r, &s.ms, s.om, s.ps, NS, s.pk, NPK, &s.np, &e), RV_EINVAL, &e, "ascending", NULL);
 }
 
 /* The modal expansion adds up to the direct solve, for every case (with the
@@ -112,43 +132,24 @@ static void modal_contributions_add_up(void **state) {
 
 /* Which mode a peak belongs to, where frequency alone cannot tell. */
 static void peaks_belong_to_modes_that_reach_the_point(void **state) {
-  rv_model m;
-  rv_modes ms;
-  rv_response r;
-  rv_track t = rv_track_good();
-  rv_error e;
-  enum { N = 2001 };
-  static double om[N], ps[N];
-  rv_peak pk[64];
-  size_t np;
+  static sampled s;
   int found = 0;
   (void)state;
-  for (int i = 0; i < N; i++) om[i] = W(0.01 * i);
-  /* without a rod the bogies pitch on their own: bogie 1 and bogie 2 */
-  ref_model(&m, RV_CASE_NONE, 10e6);
-  assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
-  assert_string_equal(ms.mode[5].name, "bogie 1 pitch");
-  assert_string_equal(ms.mode[6].name, "bogie 2 pitch");
-  assert_near(ms.mode[5].energy[RV_THB1], 1, 1e-9);
+  /* without a rod the bogies pitch on their own: bogie 1 and bogie 2 ... */
+  sample(&s, RV_CASE_NONE, 1);
+  assert_string_equal(s.ms.mode[5].name, "bogie 1 pitch");
+  assert_string_equal(s.ms.mode[6].name, "bogie 2 pitch");
+  assert_near(s.ms.mode[5].energy[RV_THB1], 1, 1e-9);
   /* ... and no carbody peak is theirs */
-  assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
-  assert_int_equal(rv_response_psd_grid(&r, om, N, ps, &e), RV_OK);
-  assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
-  for (size_t k = 0; k < np && k < 64; k++) {
-    assert_true(pk[k].mode >= 0);
-    assert_true(pk[k].mode != 5 && pk[k].mode != 6);
-  }
+  for (size_t k = 0; k < s.np; k++) assert_null(strstr(peak_mode(&s, k), "bogie 1 pitch"));
+  for (size_t k = 0; k < s.np; k++) assert_null(strstr(peak_mode(&s, k), "bogie 2 pitch"));
   /* with the rod, the middle's 9.5 Hz peak is the out-of-phase pitch: it
   ** drives the bending through the rods (K35 = -K37), the in-phase one
   ** drives the carbody's pitch, which the middle does not feel */
-  ref_model(&m, RV_CASE_DAMPED, 10e6);
-  assert_int_equal(rv_modes_compute(&m, &ms, &e), RV_OK);
-  assert_int_equal(rv_response_init(&r, &m, 200, &t, m.p.lc / 2, &e), RV_OK);
-  assert_int_equal(rv_response_psd_grid(&r, om, N, ps, &e), RV_OK);
-  assert_int_equal(rv_response_peaks(&r, &ms, om, ps, N, pk, 64, &np, &e), RV_OK);
-  for (size_t k = 0; k < np && k < 64; k++)
-    if (fabs(pk[k].omega / W(1) - 9.54) < 0.1) {
-      assert_string_equal(ms.mode[pk[k].mode].name, "bogie pitch, out of phase");
+  sample(&s, RV_CASE_DAMPED, 1);
+  for (size_t k = 0; k < s.np; k++)
+    if (fabs(s.pk[k].omega / W(1) - 9.54) < 0.1) {
+      assert_string_equal(peak_mode(&s, k), "bogie pitch, out of phase");
       found = 1;
     }
   assert_true(found);
