@@ -115,6 +115,12 @@ sub new_tmux {
         POSIX::_exit(0);
     }
     $self->{guard} = $guard;
+    # The server must outlive its sessions: by default it exits with the
+    # last one, and a new-session sent while it is going down meets a
+    # closing socket ("server exited unexpectedly").  So it stays up until
+    # kill_server or the guard ends it.
+    $self->tmux('start-server', ';', 'set-option', '-s', 'exit-empty', 'off')
+        or die "tmux start-server failed";
     return $self;
 }
 
