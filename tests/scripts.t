@@ -520,7 +520,11 @@ SKIP: {
            . 'repeat until os.clock() - c > 0.03 s.progress(i, 40, "busy") end print("fin" .. "ished2")');
     $bar->(qr/^busy \[[█·]+\] +\d+%$/, 'study.progress at 40 columns: the whole bar on one line of at most 39');
     $see->(qr/^finished2$/m, 'the loop ends');
-    $t->line('io.write("\\27[H\\27[2J") vehicle():sweep{speed = {10, 200, 0.05}, ktr = {1e6, 40e6, 1e6}, '
+    # a sweep of a few seconds here (the bar comes after 0.5 s and goes at the
+    # end), so that a faster machine still shows it; the sanitizer build is
+    # ten times slower and gets the shorter one
+    my $step = ($ENV{RAILVIB_BUILD} // '') =~ /san/ ? 0.05 : 0.02;
+    $t->line('io.write("\\27[H\\27[2J") vehicle():sweep{speed = {10, 200, ' . $step . '}, ktr = {1e6, 40e6, 1e6}, '
            . 'at = {"middle", "bogie1"}} print("swept" .. "ok")');
     $bar->(qr/^sweep \[[█·]+\] +\d+%$/, 'the sweep\'s bar at 40 columns: one line of at most 39, like study.progress');
     $see->(qr/^sweptok$/m, 'the long sweep ends');

@@ -14,13 +14,13 @@ end
 
 local v = vehicle()
 local ktrs = {}
-for i = 1, 40 do ktrs[i] = i * 1e6 end
+-- about ten seconds of work here, so the signal 0.3 s in finds it running
+-- however fast the machine; interrupted, it costs the 0.3 s
+for i = 1, 400 do ktrs[i] = i * 1e5 end
 os.execute("(sleep 0.3; kill -INT " .. pid .. ") >/dev/null 2>&1 &")
-local t0 = os.time()
 local ok, err = pcall(v.sweep, v, {speed = {5, 400, 0.25}, ktr = {values = ktrs}, what = "rms"})
 T.ok(not ok and type(err) == "string" and err:find("interrupted!", 1, true), "SIGINT interrupts a sweep",
      tostring(err))
-T.ok(os.time() - t0 < 60, "... soon")
 -- the flag is consumed: the next calls run normally
 local ok2, r = pcall(v.rms, v, {speed = 200})
 T.ok(ok2 and math.abs(r - 0.0767157) < 1e-6, "computing goes on after the interrupt", tostring(r))

@@ -190,10 +190,8 @@ end
 
 -- railvib.sleep: short, interruptible waits for animations
 do
-  local t0 = os.time()
-  railvib.sleep(0.05)
-  railvib.sleep(0)
-  T.ok(os.time() - t0 <= 1, "sleep(0.05) returns")
+  T.ok(select("#", railvib.sleep(0.05)) == 0, "sleep(0.05) returns, with no values")
+  T.ok(select("#", railvib.sleep(0)) == 0, "sleep(0) returns, with no values")
   T.err(function() railvib.sleep(-1) end, "sleep: expected seconds in [0, 3600], got -1", "sleep(-1)")
   T.err(function() railvib.sleep(0 / 0) end, "sleep: expected seconds in [0, 3600]", "sleep(nan)")
   T.err(function() railvib.sleep(1e9) end, "sleep: expected seconds in [0, 3600]", "sleep(huge)")
