@@ -23,7 +23,8 @@ typedef struct rv_prep rv_prep;
 rv_status rv_band_check(double fmin, double fmax, rv_error *e);
 
 /* Prepare a model for the band [fmin, fmax] Hz.  refine >= 0 adds that many
-** levels of refinement to every evaluation (for convergence checks). */
+** levels of refinement to every evaluation (for convergence checks).  On
+** failure *out is NULL and nothing is left to free. */
 rv_status rv_prep_new(rv_prep **out, const rv_model *m, double fmin,
                       double fmax, int refine, rv_error *e);
 void rv_prep_free(rv_prep *pp);

@@ -79,18 +79,34 @@ rv_status rv_response_modal(const rv_response *r, const rv_modes *ms, double ome
   return RV_OK;
 }
 
+/* How far from its mode a peak may be: 15 % of the mode's frequency or
+** 0.5 Hz, whichever is wider (a wheelbase-filter lobe at 30 Hz is no bogie
+** mode's peak). */
+#define PEAK_REL 0.15
+#define PEAK_ABS 0.5
+
+static int within(const rv_modes *ms, int k, double f) {
+  double fm;
+  if (k < 0 || k >= ms->n) return 0;
+  fm = ms->mode[k].f;
+  return fabs(f - fm) <= fmax(PEAK_REL * fm, PEAK_ABS);
+}
+
 /* The mode a peak at omega belongs to: the nearest in frequency among the
 ** modes that reach the point at all (an uncoupled mode, such as bogie
 ** pitch without a rod, cannot make a carbody peak); among modes of almost
 ** that frequency (the two bogies' bounce or pitch, hundredths of a hertz
 ** apart), the one contributing most to the response at the point, which
-** frequency alone cannot tell. */
+** frequency alone cannot tell.  None (-1) if that mode is too far. */
 static int belongs(const rv_response *r, const rv_modes *ms, double omega) {
   double complex c[2 * RV_NDOF];
   double f = omega / (2 * RV_PI), cmax = 0, dmin = INFINITY;
   int best = -1;
   if (ms == NULL) return -1;
-  if (rv_response_modal(r, ms, omega, c, NULL) != RV_OK) return rv_modes_nearest(ms, f);
+  if (rv_response_modal(r, ms, omega, c, NULL) != RV_OK) {
+    best = rv_modes_nearest(ms, f);
+    return within(ms, best, f) ? best : -1;
+  }
   for (int k = 0; k < ms->n; k++)
     if (cabs(c[k]) > cmax) cmax = cabs(c[k]);
   for (int k = 0; k < ms->n; k++)
@@ -99,7 +115,7 @@ static int belongs(const rv_response *r, const rv_modes *ms, double omega) {
     if (cabs(c[k]) > 1e-9 * cmax && fabs(ms->mode[k].f - f) <= dmin + 0.01 * f &&
         (best < 0 || cabs(c[k]) > cabs(c[best])))
       best = k;
-  return best;
+  return within(ms, best, f) ? best : -1;
 }
 
 static double negpsd(double w, void *ud) { return -rv_response_psd(ud, w); }

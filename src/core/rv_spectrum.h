@@ -45,9 +45,11 @@ typedef struct rv_peak {
 
 /* Local maxima of a sampled PSD (omega[], psd[] ascending), each refined
 ** by Brent's method on the continuous Gc, each with the mode of ms (may be
-** NULL) it belongs to: the nearest in frequency of the modes that reach the
-** point, and among modes within 1 % of that distance the one contributing
-** most at the point (rv_response_modal).
+** NULL) it belongs to: among the modes that reach the point, those within
+** the nearest one's distance plus 1 % of the peak's frequency, and of these
+** the one contributing most at the point (rv_response_modal).  A peak
+** farther from that mode than 15 % of the mode's frequency or 0.5 Hz,
+** whichever is wider, belongs to none (mode -1).
 ** Writes at most max peaks, *np receives how many there are. */
 rv_status rv_response_peaks(const rv_response *r, const rv_modes *ms,
                             const double *omega, const double *psd,

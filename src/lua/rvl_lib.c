@@ -17,27 +17,13 @@
 
 volatile sig_atomic_t rvl_interrupted = 0;
 
-static const char *kindname(rv_param_kind k) {
-  return k == RV_PK_STORED ? "stored" : k == RV_PK_SETTABLE ? "settable" : "derived";
-}
-
 /* core.paraminfo() -> list of {name, symbol, unit, meaning, kind, default, range} */
 static int l_paraminfo(lua_State *L) {
   size_t n;
   const rv_param_info *t = rv_param_table(&n);
   lua_createtable(L, (int)n, 0);
   for (size_t i = 0; i < n; i++) {
-    lua_createtable(L, 0, 7);
-    lua_pushstring(L, t[i].name);    lua_setfield(L, -2, "name");
-    lua_pushstring(L, t[i].symbol);  lua_setfield(L, -2, "symbol");
-    lua_pushstring(L, t[i].unit);    lua_setfield(L, -2, "unit");
-    lua_pushstring(L, t[i].meaning); lua_setfield(L, -2, "meaning");
-    lua_pushstring(L, kindname(t[i].kind)); lua_setfield(L, -2, "kind");
-    lua_pushstring(L, t[i].range);   lua_setfield(L, -2, "range");
-    if (t[i].kind == RV_PK_STORED) {
-      lua_pushnumber(L, t[i].deflt);
-      lua_setfield(L, -2, "default");
-    }
+    rvl_pushparaminfo(L, &t[i], 0);
     lua_rawseti(L, -2, (lua_Integer)i + 1);
   }
   return 1;

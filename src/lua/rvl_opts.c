@@ -2,6 +2,7 @@
 ** rvl_opts.c -- reading and checking the options shared by the responses.
 */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <lua.h>
@@ -106,26 +107,42 @@ void rvl_opt_band(lua_State *L, int vidx, const char *fn, double *fmin, double *
   *fmax = f[1];
 }
 
+/* The steps of [from, to] at spacing step, as rvl_nsamples counts them:
+** a step count within 1e-9 (relative) of a whole number is that number. */
+static double gridsteps(double from, double to, double step, double *k) {
+  *k = (to - from) / step;
+  return floor(*k + 1e-9 * (*k + 1));
+}
+
 size_t rvl_nsamples(double fmin, double fmax, double df) {
-  double k = (fmax - fmin) / df;
-  /* a spacing that divides the band to rounding includes fmax */
-  return (size_t)floor(k + 1e-9 * (k + 1)) + 1;
+  double k, m = gridsteps(fmin, fmax, df, &k);
+  /* too many (or nan): converting m to size_t would be undefined */
+  if (!(m < (double)(SIZE_MAX / 2))) return SIZE_MAX;
+  return m > 0 ? (size_t)m + 1 : 1;
+}
+
+void rvl_fillgrid(double *x, size_t n, double from, double to, double step) {
+  double k;
+  for (size_t i = 0; i < n; i++) x[i] = from + (double)i * step;
+  /* the count included 'to' (to rounding): end on it, not a hair beyond */
+  gridsteps(from, to, step, &k);
+  if (n > 1 && fabs(k - (double)(n - 1)) <= 1e-9 * (k + 1)) x[n - 1] = to;
 }
 
 double rvl_opt_df(lua_State *L, int vidx, const char *fn, double fmin, double fmax) {
   char exp[160];
-  double df, lo = (fmax - fmin) / (RVL_MAXSAMPLES - 1);
+  double df, w = fmax - fmin, lo = w / (RVL_MAXSAMPLES - 1);
   snprintf(exp, sizeof exp,
-           "a spacing in Hz, a number in [%g, %g] (at most %d samples over the band)", lo,
-           fmax - fmin, RVL_MAXSAMPLES);
+           "a spacing in Hz, a number in [%g, %g] (at most %d samples over the band)", lo, w,
+           RVL_MAXSAMPLES);
   if (lua_isnil(L, vidx)) {
+    /* the default within what a given df may be: a narrow band gets 2 samples */
     df = RVL_DF_DEFAULT;
-    return df < lo ? lo : df;
+    return df < lo ? lo : df > w ? w : df;
   }
   if (lua_type(L, vidx) != LUA_TNUMBER) rvl_opterror(L, fn, "df", exp, vidx);
   df = lua_tonumber(L, vidx);
-  if (!(isfinite(df) && df > 0 && df <= fmax - fmin &&
-        rvl_nsamples(fmin, fmax, df) <= RVL_MAXSAMPLES))
+  if (!(isfinite(df) && df > 0 && df <= w && rvl_nsamples(fmin, fmax, df) <= RVL_MAXSAMPLES))
     rvl_opterror(L, fn, "df", exp, vidx);
   return df;
 }

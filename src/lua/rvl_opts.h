@@ -26,6 +26,8 @@ typedef struct rvl_point {
 double rvl_opt_speed(lua_State *L, int vidx, const char *fn, int required);
 void rvl_opt_track(lua_State *L, int vidx, const char *fn, rv_track *t);
 void rvl_opt_band(lua_State *L, int vidx, const char *fn, double *fmin, double *fmax);
+/* df, at most RVL_MAXSAMPLES samples and at least 2 over [fmin, fmax]; when
+** absent RVL_DF_DEFAULT, brought within those bounds (a narrow band). */
 double rvl_opt_df(lua_State *L, int vidx, const char *fn, double fmin, double fmax);
 /* One point (default "middle"); a list is an error. */
 void rvl_opt_point(lua_State *L, int vidx, const char *fn, const rv_model *m,
@@ -48,8 +50,12 @@ typedef struct rvl_respopts {
 } rvl_respopts;
 void rvl_opt_response(lua_State *L, const char *fn, rvl_respopts *o);
 
-/* The number of samples of [fmin, fmax] at spacing df, fmax included when
-** it falls on the grid (to rounding). */
+/* The number of samples of [fmin, fmax] at spacing df > 0, fmax included
+** when it falls on the grid (to rounding); SIZE_MAX when there are too
+** many to count (a df far too small). */
 size_t rvl_nsamples(double fmin, double fmax, double df);
+/* Fill x[0..n-1] with the grid from, from + step, ... of n =
+** rvl_nsamples(from, to, step) points, the last exactly 'to' when counted. */
+void rvl_fillgrid(double *x, size_t n, double from, double to, double step);
 
 #endif

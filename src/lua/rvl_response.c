@@ -16,6 +16,16 @@
 
 static const char *const shapenames[RV_NDOF] = {"zc", "thc", "Tc", "zb1", "thb1", "zb2", "thb2"};
 
+/* t[field] = {zc = x[0], thc = x[1], ...} */
+static void setdofs(lua_State *L, const char *field, const double *x) {
+  lua_createtable(L, 0, RV_NDOF);
+  for (int k = 0; k < RV_NDOF; k++) {
+    lua_pushnumber(L, x[k]);
+    lua_setfield(L, -2, shapenames[k]);
+  }
+  lua_setfield(L, -2, field);
+}
+
 /* v:modes(): {f =, zeta =, f_undamped =, name =, shape = {...}, energy = {...}} */
 static int v_modes(lua_State *L) {
   rvl_vehicle *v = rvl_checkvehicle(L, 1, "modes");
@@ -25,30 +35,17 @@ static int v_modes(lua_State *L) {
   lua_createtable(L, ms->n, 0);
   for (int i = 0; i < ms->n; i++) {
     const rv_mode *md = &ms->mode[i];
+    double re[RV_NDOF], im[RV_NDOF];
+    for (int k = 0; k < RV_NDOF; k++) { re[k] = creal(md->shape[k]); im[k] = cimag(md->shape[k]); }
     lua_createtable(L, 0, 8);
     lua_pushinteger(L, i + 1);       lua_setfield(L, -2, "index");
     lua_pushnumber(L, md->f);        lua_setfield(L, -2, "f");
     lua_pushnumber(L, md->zeta);     lua_setfield(L, -2, "zeta");
     lua_pushnumber(L, md->f_undamped); lua_setfield(L, -2, "f_undamped");
     lua_pushstring(L, md->name);     lua_setfield(L, -2, "name");
-    lua_createtable(L, 0, RV_NDOF);
-    for (int k = 0; k < RV_NDOF; k++) {
-      lua_pushnumber(L, creal(md->shape[k]));
-      lua_setfield(L, -2, shapenames[k]);
-    }
-    lua_setfield(L, -2, "shape");
-    lua_createtable(L, 0, RV_NDOF);
-    for (int k = 0; k < RV_NDOF; k++) {
-      lua_pushnumber(L, cimag(md->shape[k]));
-      lua_setfield(L, -2, shapenames[k]);
-    }
-    lua_setfield(L, -2, "shape_im");
-    lua_createtable(L, 0, RV_NDOF);
-    for (int k = 0; k < RV_NDOF; k++) {
-      lua_pushnumber(L, md->energy[k]);
-      lua_setfield(L, -2, shapenames[k]);
-    }
-    lua_setfield(L, -2, "energy");
+    setdofs(L, "shape", re);
+    setdofs(L, "shape_im", im);
+    setdofs(L, "energy", md->energy);
     lua_rawseti(L, -2, i + 1);
   }
   rvl_settype(L, -1, "modes");
@@ -59,19 +56,17 @@ static int responsefn(lua_State *L, const char *fn, int nmv) {
   rvl_vehicle *v = rvl_checkvehicle(L, 1, fn);
   const rv_model *m;
   rvl_point pts[RVL_MAXPOINTS];
-  double x[RVL_MAXPOINTS], out[RVL_MAXPOINTS], kmh, fmin, fmax;
+  double x[RVL_MAXPOINTS], out[RVL_MAXPOINTS];
   rvl_respopts o;
-  rv_track t;
   size_t n;
   rv_prep *pp;
   rv_error e = {RV_OK, ""};
   rvl_opt_response(L, fn, &o);     /* rms and nmv accept df and ignore it */
-  kmh = o.kmh; fmin = o.fmin; fmax = o.fmax; t = o.track;
   m = rvl_vehicle_model(L, v, fn);
   lua_getfield(L, 2, "at");    n = rvl_opt_points(L, -1, fn, m, pts);
   for (size_t i = 0; i < n; i++) x[i] = pts[i].x;
-  pp = rvl_vehicle_prep(L, v, fmin, fmax, fn);
-  if (rv_prep_eval(pp, kmh, &t, n, x, nmv ? NULL : out, nmv ? out : NULL, &e) != RV_OK)
+  pp = rvl_vehicle_prep(L, v, o.fmin, o.fmax, fn);
+  if (rv_prep_eval(pp, o.kmh, &o.track, n, x, nmv ? NULL : out, nmv ? out : NULL, &e) != RV_OK)
     return rvl_coreerror(L, fn, &e);
   lua_settop(L, 0);
   luaL_checkstack(L, (int)n, fn);

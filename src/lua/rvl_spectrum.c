@@ -18,8 +18,6 @@
 
 #define TWO_PI 6.283185307179586
 #define CHUNK 512                 /* samples between interrupt checks */
-#define RVL_PEAK_REL 0.15         /* a peak belongs to a mode this close (share of f) */
-#define RVL_PEAK_ABS 0.5          /* ... or this close, Hz */
 #define NUV 6                     /* five cached columns, then the label */
 
 enum { K_PSD, K_FRF };
@@ -48,15 +46,11 @@ static sampled *checksampled(lua_State *L, int idx, int kind, const char *fn) {
   return s;
 }
 
-void rvl_pushlabel(lua_State *L, const rv_params *p) {
+/* A short legend text for the parameters ("damped, ktr=10 MN/m"). */
+static void pushlabel(lua_State *L, const rv_params *p) {
   char buf[128];
-  size_t n;
-  double dctr = 0;
-  const rv_param_info *t = rv_param_table(&n);
-  for (size_t i = 0; i < n; i++)
-    if (strcmp(t[i].name, "ctr") == 0) dctr = t[i].deflt;
   if (p->rodcase == RV_CASE_NONE) snprintf(buf, sizeof buf, "none");
-  else if (p->rodcase == RV_CASE_DAMPED && p->ctr != dctr)
+  else if (p->rodcase == RV_CASE_DAMPED && p->ctr != rv_param_find("ctr")->deflt)
     snprintf(buf, sizeof buf, "damped, ktr=%g MN/m, ctr=%g kN s/m", p->ktr / 1e6, p->ctr / 1e3);
   else
     snprintf(buf, sizeof buf, "%s, ktr=%g MN/m", rv_case_name(p->rodcase), p->ktr / 1e6);
@@ -70,31 +64,28 @@ static int make(lua_State *L, int kind) {
   const rv_model *m;
   rvl_point at;
   rvl_respopts o;
-  rv_track t;
-  double kmh, fmin, fmax, df;
   size_t n, ncol = kind == K_PSD ? 2 : 3;
   sampled *s;
   rv_error e = {RV_OK, ""};
   rvl_opt_response(L, fn, &o);
-  kmh = o.kmh; fmin = o.fmin; fmax = o.fmax; df = o.df; t = o.track;
   m = rvl_vehicle_model(L, v, fn);
   lua_getfield(L, 2, "at");    rvl_opt_point(L, -1, fn, m, &at);
   lua_settop(L, 2);
-  n = rvl_nsamples(fmin, fmax, df);
+  n = rvl_nsamples(o.fmin, o.fmax, o.df);
   s = lua_newuserdatauv(L, sizeof *s + ncol * n * sizeof(double), NUV);
   s->kind = kind;
-  s->kmh = kmh;
-  s->fmin = fmin;
-  s->fmax = fmax;
-  s->df = df;
+  s->kmh = o.kmh;
+  s->fmin = o.fmin;
+  s->fmax = o.fmax;
+  s->df = o.df;
   s->at = at;
   s->n = n;
-  if (rv_response_init(&s->r, m, kmh, &t, at.x, &e) != RV_OK) return rvl_coreerror(L, fn, &e);
+  if (rv_response_init(&s->r, m, o.kmh, &o.track, at.x, &e) != RV_OK)
+    return rvl_coreerror(L, fn, &e);
   {
     double *f = s->data, *c1 = s->data + n, *c2 = s->data + 2 * n;
     double om[CHUNK];
-    for (size_t i = 0; i < n; i++) f[i] = i + 1 == n && fabs(fmin + i * df - fmax) < 1e-9 * df
-                                              ? fmax : fmin + (double)i * df;
+    rvl_fillgrid(f, n, o.fmin, o.fmax, o.df);
     for (size_t i0 = 0; i0 < n; i0 += CHUNK) {
       size_t k = n - i0 < CHUNK ? n - i0 : CHUNK;
       rvl_checkinterrupt(L);
@@ -115,7 +106,7 @@ static int make(lua_State *L, int kind) {
   }
   luaL_setmetatable(L, tname(kind));
   /* the label, kept as a user value */
-  rvl_pushlabel(L, &s->r.m.p);
+  pushlabel(L, &s->r.m.p);
   lua_setiuservalue(L, -2, NUV);
   return 1;
 }
@@ -272,17 +263,6 @@ static int h_at(lua_State *L) {
   return 4;
 }
 
-/* The core's mode for a peak at f Hz (the nearest that reaches the point,
-** the stronger of a close pair), kept only when it is within 15 % of its
-** frequency or 0.5 Hz, whichever is wider: a wheelbase-filter lobe at 30 Hz
-** is no bogie mode's.  -1 for none. */
-static int peakmode(const rv_modes *ms, int md, double f) {
-  double fm;
-  if (ms == NULL || md < 0 || md >= ms->n) return -1;
-  fm = ms->mode[md].f;
-  return fabs(f - fm) <= fmax(RVL_PEAK_REL * fm, RVL_PEAK_ABS) ? md : -1;
-}
-
 /* s:peaks{min =}: the local maxima, refined, with the mode each belongs to;
 ** min drops those below min times the highest. */
 static int s_peaks(lua_State *L) {
@@ -316,11 +296,10 @@ static int s_peaks(lua_State *L) {
     if (pk[i].psd > top) top = pk[i].psd;
   lua_createtable(L, (int)np, 0);
   for (size_t i = 0; i < np; i++) {
-    double f = pk[i].omega / TWO_PI;
-    int md = peakmode(msp, pk[i].mode, f);
+    int md = pk[i].mode;
     if (min > 0 && pk[i].psd < min * top) continue;
     lua_createtable(L, 0, 4);
-    lua_pushnumber(L, f);          lua_setfield(L, -2, "f");
+    lua_pushnumber(L, pk[i].omega / TWO_PI); lua_setfield(L, -2, "f");
     lua_pushnumber(L, pk[i].psd);  lua_setfield(L, -2, "psd");
     if (md >= 0) {
       lua_pushstring(L, msp->mode[md].name); lua_setfield(L, -2, "mode");

@@ -7,14 +7,10 @@
 #define RVL_SPECTRUM_H
 
 #include <lua.h>
-#include "railvib.h"
 
 /* Register both types and add psd and frf to the vehicle methods; the
 ** method tables go in the module table at the top of the stack as
 ** _spectrum_methods and _frf_methods. */
 void rvl_spectrum_register(lua_State *L);
-
-/* Push a short legend text for the parameters ("damped, ktr=10 MN/m"). */
-void rvl_pushlabel(lua_State *L, const rv_params *p);
 
 #endif

@@ -40,9 +40,24 @@ typedef struct axis {
 
 static const char *const fixed[] = {"speed", "at", "what", "track", "band", "df", "order",
                                     NULL};
+#define NFIXED (sizeof fixed / sizeof fixed[0] - 1)
+#define MAXNAMES 96             /* fixed ones, settable parameters, case */
 
 static int sweepable(const char *name) {
   return strcmp(name, "case") == 0 || rv_param_find(name) != NULL;
+}
+
+/* What rvl_checkopts offers for a typo: the fixed options, then the names
+** that may be swept (a derived one passes as sweepable, to be refused with
+** its own message). */
+static void optnames(const char **names) {
+  size_t nt, k = 0;
+  const rv_param_info *t = rv_param_table(&nt);
+  for (size_t i = 0; i < NFIXED; i++) names[k++] = fixed[i];
+  for (size_t i = 0; i < nt && k < MAXNAMES - 2; i++)
+    if (t[i].kind != RV_PK_DERIVED) names[k++] = t[i].name;
+  names[k++] = "case";
+  names[k] = NULL;
 }
 
 static const char *axisexp(int iscase, int isspeed) {
@@ -57,18 +72,21 @@ static double *newvals(lua_State *L, size_t n) {
   return lua_newuserdatauv(L, n * sizeof(double), 0);
 }
 
+/* Raise "sweep: option 'name': <what> has more than MAXAXIS values". */
+static void toolong(lua_State *L, const char *name, const char *what) {
+  luaL_error(L, "sweep: option '%s': %s has more than %d values", name, what, MAXAXIS);
+}
+
 /* Parse one axis value at vidx; pushes the values' userdata. */
 static size_t parseaxis(lua_State *L, int vidx, const char *name, int iscase, int isspeed,
                         double **out) {
-  char opt[64];
   const char *exp = axisexp(iscase, isspeed);
   vidx = lua_absindex(L, vidx);
-  snprintf(opt, sizeof opt, "%s", name);
   if (iscase) {
     rv_case c;
     if (lua_type(L, vidx) == LUA_TSTRING) {
       if (rv_case_parse(lua_tostring(L, vidx), &c, NULL) != RV_OK)
-        rvl_opterror(L, "sweep", opt, exp, vidx);
+        rvl_opterror(L, "sweep", name, exp, vidx);
       *out = newvals(L, 1);
       (*out)[0] = c;
       return 1;
@@ -78,40 +96,39 @@ static size_t parseaxis(lua_State *L, int vidx, const char *name, int iscase, in
     (*out)[0] = lua_tonumber(L, vidx);
     return 1;
   }
-  if (!lua_istable(L, vidx)) rvl_opterror(L, "sweep", opt, exp, vidx);
+  if (!lua_istable(L, vidx)) rvl_opterror(L, "sweep", name, exp, vidx);
   {
     int list = vidx;
     size_t n;
     if (lua_getfield(L, vidx, "values") != LUA_TNIL) {
-      if (!lua_istable(L, -1)) rvl_opterror(L, "sweep", opt, exp, -1);
+      if (!lua_istable(L, -1)) rvl_opterror(L, "sweep", name, exp, -1);
       list = lua_absindex(L, -1);
     } else if (!iscase) {
       /* {from, to, step} */
-      double r[3], k;
-      if (lua_rawlen(L, vidx) != 3) rvl_opterror(L, "sweep", opt, exp, vidx);
+      double r[3];
+      if (lua_rawlen(L, vidx) != 3) rvl_opterror(L, "sweep", name, exp, vidx);
       for (int i = 0; i < 3; i++) {
         lua_rawgeti(L, vidx, i + 1);
         if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(r[i] = lua_tonumber(L, -1)))
-          rvl_opterror(L, "sweep", opt, "{from, to, step} of finite numbers", vidx);
+          rvl_opterror(L, "sweep", name, "{from, to, step} of finite numbers", vidx);
         lua_pop(L, 1);
       }
       if (!(r[2] > 0 && r[0] <= r[1]))
         luaL_error(L, "sweep: option '%s': expected {from, to, step} with from <= to and step > 0, "
                    "got {%s, %s, %s}", name, rvl_pushnum(L, r[0]), rvl_pushnum(L, r[1]),
                    rvl_pushnum(L, r[2]));
-      k = (r[1] - r[0]) / r[2];
-      if (!(k < MAXAXIS))
-        luaL_error(L, "sweep: option '%s': {%s, %s, %s} has more than %d values", name,
-                   rvl_pushnum(L, r[0]), rvl_pushnum(L, r[1]), rvl_pushnum(L, r[2]), MAXAXIS);
       n = rvl_nsamples(r[0], r[1], r[2]);
+      if (n > MAXAXIS)
+        toolong(L, name, lua_pushfstring(L, "{%s, %s, %s}", rvl_pushnum(L, r[0]),
+                                         rvl_pushnum(L, r[1]), rvl_pushnum(L, r[2])));
       lua_pop(L, 1);
       *out = newvals(L, n);
-      for (size_t i = 0; i < n; i++) (*out)[i] = r[0] + (double)i * r[2];
-      if (fabs((*out)[n - 1] - r[1]) < 1e-9 * r[2]) (*out)[n - 1] = r[1];
+      rvl_fillgrid(*out, n, r[0], r[1], r[2]);
       return n;
     }
     n = lua_rawlen(L, list);
-    if (n == 0 || n > MAXAXIS) rvl_opterror(L, "sweep", opt, exp, vidx);
+    if (n == 0) rvl_opterror(L, "sweep", name, exp, vidx);
+    if (n > MAXAXIS) toolong(L, name, "{values = {...}}");
     *out = newvals(L, n);
     for (size_t i = 0; i < n; i++) {
       lua_rawgeti(L, list, (lua_Integer)i + 1);
@@ -132,9 +149,7 @@ static size_t parseaxis(lua_State *L, int vidx, const char *name, int iscase, in
       }
       lua_pop(L, 1);
     }
-    /* drop the 'values' table under the buffer if it was pushed */
-    if (list != vidx) lua_remove(L, -2);
-    else lua_remove(L, -2);               /* the nil from getfield */
+    lua_remove(L, -2);                    /* the 'values' table or getfield's nil */
     return n;
   }
 }
@@ -353,6 +368,7 @@ static size_t orderaxes(lua_State *L, int opts, axis *ax) {
 static int v_sweep(lua_State *L) {
   static const char example[] = "v:sweep{speed = {10, 200, 1}, ktr = {10e6, 20e6, 1e6}}";
   rvl_vehicle *v = rvl_checkvehicle(L, 1, "sweep");
+  const char *names[MAXNAMES];
   axis ax[MAXAXES];
   size_t na, ns, npts, nc = 1, nwhat = 0;
   double *speeds, fmin, fmax;
@@ -366,7 +382,8 @@ static int v_sweep(lua_State *L) {
   progress pr;
   rv_error e = {RV_OK, ""};
 
-  if (!rvl_checkopts(L, 2, "sweep", example, fixed, sweepable))
+  optnames(names);
+  if (!rvl_checkopts(L, 2, "sweep", example, names, sweepable))
     return luaL_error(L, "sweep: expected a table of options, e.g. %s", example);
   lua_settop(L, 2);
   luaL_checkstack(L, MAXAXES + 16, "sweep");
@@ -399,15 +416,11 @@ static int v_sweep(lua_State *L) {
     if (ncd > MAXCOMBOS) toomany(L, ax, na, ncd);
     for (size_t a = 0; a < na; a++) nc *= ax[a].n;
   }
-  for (size_t a = 0; a < na; a++) {
-    int fc = strcmp(ax[a].name, "fc") == 0 || strcmp(ax[a].name, "EI") == 0;
-    int cm = strcmp(ax[a].name, "cmc") == 0 || strcmp(ax[a].name, "zeta_c") == 0;
+  for (size_t a = 0; a < na; a++)
     for (size_t b = a + 1; b < na; b++)
-      if ((fc && (strcmp(ax[b].name, "fc") == 0 || strcmp(ax[b].name, "EI") == 0)) ||
-          (cm && (strcmp(ax[b].name, "cmc") == 0 || strcmp(ax[b].name, "zeta_c") == 0)))
+      if (rvl_conflict(ax[a].name, ax[b].name))
         return luaL_error(L, "sweep: sweep '%s' or '%s', not both (one sets the other)",
                           ax[a].name, ax[b].name);
-  }
 
   /* points, what, track, band */
   lua_getfield(L, 2, "at");
@@ -440,16 +453,16 @@ static int v_sweep(lua_State *L) {
                       "than %d numbers; sweep in parts", (LUAI_UACINT)nc, (LUAI_UACINT)ns,
                       (LUAI_UACINT)npts, (LUAI_UACINT)nwhat, MAXRESULTS);
 
-  /* every combination valid, and every point on it, before any work */
+  /* every combination valid, and every point on it, before any work: a
+  ** named point is on any carbody, a position (>= 0, read on m0) on one at
+  ** least that long */
   for (size_t k = 0; k < nc; k++) {
     rv_params p;
     if (comboparams(&v->p, ax, na, k, &p, &e) != RV_OK) comboerror(L, ax, na, k, &e);
-    if (p.lc != m0->p.lc || p.ac != m0->p.ac)
-      for (size_t i = 0; i < npts; i++) {
-        rv_model m;
-        double x;
-        if (rv_model_build(&m, &p, &e) != RV_OK || rvl_point_resolve(&pts[i], &m, &x, &e) != RV_OK)
-          comboerror(L, ax, na, k, &e);
+    for (size_t i = 0; i < npts; i++)
+      if (pts[i].name == NULL && !(pts[i].x <= p.lc)) {
+        rv_seterr(&e, RV_EINVAL, "point x = %g is off its carbody, [0, %g] m", pts[i].x, p.lc);
+        comboerror(L, ax, na, k, &e);
       }
   }
 

@@ -198,6 +198,22 @@ void rvl_checkinterrupt(lua_State *L) {
   }
 }
 
+void rvl_pushparaminfo(lua_State *L, const rv_param_info *info, int extra) {
+  rv_param_kind k = info->kind;
+  lua_createtable(L, 0, 7 + extra);
+  lua_pushstring(L, info->name);    lua_setfield(L, -2, "name");
+  lua_pushstring(L, info->symbol);  lua_setfield(L, -2, "symbol");
+  lua_pushstring(L, info->unit);    lua_setfield(L, -2, "unit");
+  lua_pushstring(L, info->meaning); lua_setfield(L, -2, "meaning");
+  lua_pushstring(L, k == RV_PK_STORED ? "stored" : k == RV_PK_SETTABLE ? "settable" : "derived");
+  lua_setfield(L, -2, "kind");
+  lua_pushstring(L, info->range);   lua_setfield(L, -2, "range");
+  if (k == RV_PK_STORED) {
+    lua_pushnumber(L, info->deflt);
+    lua_setfield(L, -2, "default");
+  }
+}
+
 void rvl_settype(lua_State *L, int idx, const char *kind) {
   idx = lua_absindex(L, idx);
   if (lua_getfield(L, LUA_REGISTRYINDEX, TYPES) != LUA_TTABLE) {
@@ -228,9 +244,10 @@ void rvl_writefile(lua_State *L, const char *fn, int pidx, const char *data, siz
     /* a device or a pipe (/dev/stdout, a fifo) is written in place: renaming
     ** over it would replace the device node, and atomicity means nothing there */
     struct stat st;
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+    int exists = stat(path, &st) == 0;
+    if (exists && S_ISDIR(st.st_mode))
       luaL_error(L, "%s: cannot write '%s': %s", fn, path, strerror(EISDIR));
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (exists && !S_ISREG(st.st_mode)) {
       f = fopen(path, "w");
       if (f == NULL) err = errno;
       else {

@@ -56,6 +56,10 @@ void rvl_checkresult(lua_State *L, const char *fn, double f, double x);
 /* Raise "interrupted!" (clearing the flag) if the host saw a SIGINT. */
 void rvl_checkinterrupt(lua_State *L);
 
+/* Push a parameter's record {name, symbol, unit, meaning, kind, range,
+** default (stored ones only)}, with room for extra more fields. */
+void rvl_pushparaminfo(lua_State *L, const rv_param_info *info, int extra);
+
 /* Give the table at idx the Lua side's metatable for kind ("modes",
 ** "params", "peaks", "sweep"), if init.lua registered one. */
 void rvl_settype(lua_State *L, int idx, const char *kind);

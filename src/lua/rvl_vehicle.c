@@ -12,8 +12,17 @@
 #define METHODS "railvib.vehicle_methods"
 #define MAXSET 64
 
-/* Pairs that set the same stored field: giving both at once is ambiguous. */
+/* Pairs that set the same stored field (the derived name first): giving
+** both at once is ambiguous. */
 static const char *const conflicts[][2] = {{"EI", "fc"}, {"zeta_c", "cmc"}};
+
+const char *const *rvl_conflict(const char *a, const char *b) {
+  for (size_t c = 0; c < sizeof conflicts / sizeof conflicts[0]; c++)
+    if ((strcmp(a, conflicts[c][0]) == 0 && strcmp(b, conflicts[c][1]) == 0) ||
+        (strcmp(a, conflicts[c][1]) == 0 && strcmp(b, conflicts[c][0]) == 0))
+      return conflicts[c];
+  return NULL;
+}
 
 /* ---- the cache ---- */
 
@@ -40,12 +49,8 @@ rv_prep *rvl_vehicle_prep(lua_State *L, rvl_vehicle *v, double fmin,
   v->prep = NULL;
   {
     rv_error e = {RV_OK, ""};
-    rv_prep *pp = NULL;
-    if (rv_prep_new(&pp, m, fmin, fmax, 0, &e) != RV_OK) {
-      if (pp) rv_prep_free(pp);
-      rvl_coreerror(L, fn, &e);
-    }
-    v->prep = pp;
+    /* on failure rv_prep_new leaves v->prep NULL */
+    if (rv_prep_new(&v->prep, m, fmin, fmax, 0, &e) != RV_OK) rvl_coreerror(L, fn, &e);
     v->pfmin = fmin;
     v->pfmax = fmax;
   }
@@ -143,16 +148,13 @@ rv_status rvl_params_apply(rv_params *p, size_t n, const char *const *names,
   size_t left = 0;
   rv_status st;
   if (n > MAXSET) return rv_seterr(e, RV_EINVAL, "too many settings (%zu)", n);
-  for (size_t c = 0; c < sizeof conflicts / sizeof conflicts[0]; c++) {
-    int a = 0, b = 0;
-    for (size_t i = 0; i < n; i++) {
-      if (strcmp(names[i], conflicts[c][0]) == 0) a = 1;
-      if (strcmp(names[i], conflicts[c][1]) == 0) b = 1;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = i + 1; j < n; j++) {
+      const char *const *c = rvl_conflict(names[i], names[j]);
+      if (c)
+        return rv_seterr(e, RV_EINVAL, "give '%s' or '%s', not both (%s sets %s)", c[0], c[1],
+                         c[0], c[1]);
     }
-    if (a && b)
-      return rv_seterr(e, RV_EINVAL, "give '%s' or '%s', not both (%s sets %s)",
-                       conflicts[c][0], conflicts[c][1], conflicts[c][0], conflicts[c][1]);
-  }
   /* Stored ones: each step must leave a valid set, so repeat until no
   ** setting goes in (lc = 10 needs ac = 4 first, not after). */
   for (size_t i = 0; i < n; i++) {
@@ -436,10 +438,6 @@ static int v_complete(lua_State *L) {
   return 1;
 }
 
-static const char *kindname(rv_param_kind k) {
-  return k == RV_PK_STORED ? "stored" : k == RV_PK_SETTABLE ? "settable" : "derived";
-}
-
 /* v:params(): a list of records, and each value by name too. */
 static int v_params(lua_State *L) {
   rvl_vehicle *v = rvl_checkvehicle(L, 1, "params");
@@ -450,19 +448,9 @@ static int v_params(lua_State *L) {
     double x;
     rv_error e = {RV_OK, ""};
     if (rv_param_get(&v->p, t[i].name, &x, &e) != RV_OK) rvl_coreerror(L, "params", &e);
-    lua_createtable(L, 0, 9);
-    lua_pushstring(L, t[i].name);    lua_setfield(L, -2, "name");
-    lua_pushstring(L, t[i].symbol);  lua_setfield(L, -2, "symbol");
+    rvl_pushparaminfo(L, &t[i], 2);
     lua_pushnumber(L, x);            lua_setfield(L, -2, "value");
-    lua_pushstring(L, t[i].unit);    lua_setfield(L, -2, "unit");
-    lua_pushstring(L, t[i].meaning); lua_setfield(L, -2, "meaning");
-    lua_pushstring(L, kindname(t[i].kind)); lua_setfield(L, -2, "kind");
     lua_pushboolean(L, t[i].kind != RV_PK_STORED); lua_setfield(L, -2, "derived");
-    lua_pushstring(L, t[i].range);   lua_setfield(L, -2, "range");
-    if (t[i].kind == RV_PK_STORED) {
-      lua_pushnumber(L, t[i].deflt);
-      lua_setfield(L, -2, "default");
-    }
     lua_rawseti(L, -2, (lua_Integer)i + 1);
     lua_pushnumber(L, x);
     lua_setfield(L, -2, t[i].name);

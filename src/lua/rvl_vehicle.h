@@ -36,6 +36,10 @@ const rv_modes *rvl_vehicle_modes(lua_State *L, rvl_vehicle *v, const char *fn);
 rv_status rvl_params_apply(rv_params *p, size_t n, const char *const *names,
                            const double *vals, rv_error *e);
 
+/* The pair {derived, stored} when a and b set the same stored field
+** ("EI" and "fc", "zeta_c" and "cmc"), in either order; else NULL. */
+const char *const *rvl_conflict(const char *a, const char *b);
+
 /* Check that name may be set from a script; raises "fn: ..." naming the
 ** allowed names (with a near miss) otherwise. */
 void rvl_checksettable(lua_State *L, const char *fn, const char *name);

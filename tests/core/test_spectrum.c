@@ -39,10 +39,18 @@ static void sample(sampled *s, rv_case c, int middle) {
   assert_true(s->np <= NPK);
 }
 
-/* The name of peak k's mode; every peak here has one. */
+/* The name of peak k's mode, "" for none. */
 static const char *peak_mode(const sampled *s, size_t k) {
-  assert_true(s->pk[k].mode >= 0 && s->pk[k].mode < s->ms.n);
-  return s->ms.mode[s->pk[k].mode].name;
+  assert_true(s->pk[k].mode >= -1 && s->pk[k].mode < s->ms.n);
+  return s->pk[k].mode < 0 ? "" : s->ms.mode[s->pk[k].mode].name;
+}
+
+/* The peak within tol Hz of f; one must be there. */
+static size_t peak_near(const sampled *s, double f, double tol) {
+  for (size_t k = 0; k < s->np; k++)
+    if (fabs(s->pk[k].omega / W(1) - f) < tol) return k;
+  fail_msg("no peak within %g Hz of %g Hz", tol, f);
+  return 0;
 }
 
 static void psd_is_G_times_frf_squared(void **state) {
@@ -155,7 +163,22 @@ static void peaks_belong_to_modes_that_reach_the_point(void **state) {
   assert_true(found);
 }
 
+/* A peak far from the mode it would belong to belongs to none: 15 % of
+** the mode's frequency or 0.5 Hz, whichever is wider. */
+static void peaks_far_from_their_mode_belong_to_none(void **state) {
+  static sampled s;
+  (void)state;
+  sample(&s, RV_CASE_NONE, 1);
+  /* 1.4 Hz above the bounce (the middle feels no carbody pitch) */
+  assert_string_equal(peak_mode(&s, peak_near(&s, 2.57, 0.05)), "");
+  /* a wheelbase-filter lobe, 2.5 Hz above the bending */
+  assert_string_equal(peak_mode(&s, peak_near(&s, 10.5, 0.05)), "");
+  /* 0.8 Hz below the in-phase bogie bounce at 6.7 Hz: within 15 % */
+  assert_string_equal(peak_mode(&s, peak_near(&s, 5.92, 0.05)), "bogie bounce, in phase");
+}
+
 static const struct CMUnitTest tests[] = {
+  cmocka_unit_test(peaks_far_from_their_mode_belong_to_none),
   cmocka_unit_test(modal_contributions_add_up),
   cmocka_unit_test(peaks_belong_to_modes_that_reach_the_point),
   cmocka_unit_test(psd_is_G_times_frf_squared),

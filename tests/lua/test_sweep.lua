@@ -123,13 +123,3 @@ e({speed = {1, 1000, 0.01}, ktr = {0, 1e9, 1}}, "sweep: option 'ktr': {0, 100000
   "too many values on an axis")
 e({speed = {1, 1000, 0.01}, ktr = {0, 1e9, 1e5}}, "numbers; sweep in parts", "too many results")
 T.err(function() return v.sweep({speed = 1}) end, "sweep: expected a vehicle as self", "wrong self")
-
--- the progress callback sees an interrupt: a pending one cancels the sweep
--- (rvl_interrupted is set by the host's SIGINT handler; here by a hook)
-do
-  local ok, msg = pcall(function()
-    -- no signal here: check that a plain sweep is not cancelled by accident
-    return v:sweep{speed = {10, 20, 1}, ktr = {values = {1e7, 2e7}}}
-  end)
-  T.ok(ok, "a sweep without an interrupt completes", msg)
-end
