@@ -145,13 +145,11 @@ lint:
 	mandoc -Tlint -W warning man/railvib.1
 
 # Regenerate the parameter tables of the man page and the README from the
-# program (tests/man.t and tests/docs.t check that they agree).
+# program (tests/man.t and tests/docs.t check that they agree); a file whose
+# markers are missing is refused and left as it was.
 docs: $(PROGRAM)
 	man/update-params $(PROGRAM)
-	$(PROGRAM) -E --params-doc markdown > $(BUILD)/params.md
-	awk -v doc=$(BUILD)/params.md '/<!-- params:end -->/ { while ((getline l < doc) > 0) print l; skip = 0 } \
-	  !skip; /<!-- params:begin -->/ { skip = 1 }' README.md > $(BUILD)/README.md
-	mv $(BUILD)/README.md README.md
+	man/update-params $(PROGRAM) README.md markdown '<!-- params:begin -->' '<!-- params:end -->'
 
 clean:
 	rm -rf build build-san

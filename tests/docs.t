@@ -1,12 +1,17 @@
 #!/bin/sh
 # The README's parameter table is the program's, generated from the one
-# table in src/core/rv_params.c (railvib --params-doc markdown).
+# table in src/core/rv_params.c (railvib --params-doc markdown), and
+# man/update-params (make docs) splices it between the markers.
 B=${RAILVIB_BUILD:-build}
 cd "$(dirname "$0")/.." || exit 1
-echo "1..2"
+# this tree's lua/, wherever the build folder is
+export RAILVIB_LUADIR="${RAILVIB_LUADIR:-$PWD/lua}"
+echo "1..5"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-sed -n '/<!-- params:begin -->/,/<!-- params:end -->/p' README.md | sed '1d;$d' > "$tmp/readme"
+begin='<!-- params:begin -->' end='<!-- params:end -->'
+table() { sed -n "/$begin/,/$end/p" "$1" | sed '1d;$d'; }
+table README.md > "$tmp/readme"
 if "$B/railvib" --params-doc markdown > "$tmp/prog" 2> "$tmp/err" && [ -s "$tmp/prog" ]; then
   echo "ok 1 - railvib --params-doc markdown"
 else
@@ -17,4 +22,30 @@ if diff -u "$tmp/prog" "$tmp/readme" > "$tmp/diff"; then
 else
   echo "not ok 2 - README parameter table differs from the program's (regenerate it)"
   sed 's/^/# /' "$tmp/diff"
+fi
+
+# a copy with a stale table gets the program's, the text around it kept
+sed "/$begin/a\\
+| stale | row |" README.md > "$tmp/stale.md"
+if man/update-params "$B/railvib" "$tmp/stale.md" markdown "$begin" "$end" 2> "$tmp/err" &&
+   table "$tmp/stale.md" | diff -u "$tmp/prog" - > "$tmp/diff" &&
+   [ "$(sed "/$begin/,/$end/d" "$tmp/stale.md")" = "$(sed "/$begin/,/$end/d" README.md)" ]; then
+  echo "ok 3 - man/update-params splices the table between the README's markers"
+else
+  echo "not ok 3 - man/update-params splices the table between the README's markers"
+  sed 's/^/# /' "$tmp/err" "$tmp/diff"
+fi
+
+# a copy without its end marker is refused and left as it was
+grep -v "$end" README.md > "$tmp/noend.md"
+cp "$tmp/noend.md" "$tmp/noend.orig"
+if man/update-params "$B/railvib" "$tmp/noend.md" markdown "$begin" "$end" 2> "$tmp/err"; then
+  echo "not ok 4 - a file without its end marker is refused"
+else
+  echo "ok 4 - a file without its end marker is refused"
+fi
+if cmp -s "$tmp/noend.md" "$tmp/noend.orig"; then
+  echo "ok 5 - and left unchanged"
+else
+  echo "not ok 5 - and left unchanged"
 fi

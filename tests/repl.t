@@ -4,6 +4,7 @@
 # sleeps).  HOME and the XDG folders point into a temporary directory.
 use strict;
 use warnings;
+use Fcntl qw(:flock);
 use FindBin;
 use lib "$FindBin::Bin/repl";
 use RVTest;
@@ -149,10 +150,10 @@ $t->type('v:set{zeta');
 $t->press('Tab');
 see(qr/^> v:set\{zeta_c$/m, 'v:set{zeta<Tab> completes zeta_c (derived, settable)');
 $t->press('C-u');
-$t->line('saved_settable = railvib.settable; railvib.settable = nil');
-$l = menu('vehicle{k');
-ok($l =~ /\bktr\b/ && $l =~ /\bkmc\b/, 'without railvib.settable, railvib.paramnames is offered') or diag($l);
-$t->line('railvib.settable = saved_settable');
+$t->type('v:sweep{ord');
+$t->press('Tab');
+see(qr/^> v:sweep\{order$/m, 'v:sweep{ord<Tab> completes order (railvib.options.sweep)');
+$t->press('C-u');
 
 # hostile tables: numeric keys, cycles, __index and __pairs that raise,
 # a __complete that raises or returns junk
@@ -206,7 +207,9 @@ see(qr/^after loop\n>$/m, 'the prompt works after the interrupted loop');
 
 $t->line('print("sweep" .. "ing") t = v:sweep{speed = {1, 400, 0.01}, ktr = {10e6, 20e6, 1e6}}');
 see(qr/^sweeping$/m, 'a long sweep starts');
-select(undef, undef, undef, 0.3);   # let it get into its C loop: the point of the test
+# Ctrl-C only once it is in its C loop (the point of the test): its progress
+# bar, drawn there after 0.5 s on a terminal, says so
+see(qr/^sweep \[/m, 'the sweep shows its progress bar');
 $t->press('C-c');
 see(qr/interrupted!(?:.*\n)*?>$/m, 'Ctrl-C interrupts a running sweep with a message', 10);
 $t->line('print(t == nil, 2^10)');
@@ -305,6 +308,41 @@ $bh = RVTest::read_file("$tmp/mbighist") // '';
 my @ml = $bh =~ /^#\d+\nfor i=1,(\d+) do\nend\n/mg;
 ok(@ml == 1000 && $ml[0] == 201 && $ml[-1] == 1200 && $bh =~ /\A#1700000000\nfor i=1,201 do\nend\n/,
    'the file keeps its newest 1000 entries whole (' . scalar(@ml) . ')');
+
+# a history file that is a symbolic link is rewritten through it: the
+# target converted (and appended to), the link left a link
+RVTest::write_file("$tmp/linked/target", "old_a = 1\nold_b = 2\n");
+symlink("$tmp/linked/target", "$tmp/histlink") or die "symlink: $!";
+$t->start({ %$env, RAILVIB_HISTORY => "$tmp/histlink" });
+see(qr/^>$/m, 'a session with a history file that is a symbolic link starts');
+$t->line('print("through" .. " the link")');
+see(qr/^through the link$/m, 'runs a line');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
+ok(-l "$tmp/histlink", 'the symbolic link is still a link after the file was converted');
+like(RVTest::read_file("$tmp/linked/target") // '',
+     qr/\A#\d+\nold_a = 1\n#\d+\nold_b = 2\n#\d+\nprint\("through" \.\. " the link"\)\n\z/,
+     'its target was converted and appended to');
+opendir(my $ld, "$tmp/linked") or die "$tmp/linked: $!";
+is(join(' ', sort grep { !/^\.\.?$/ } readdir $ld), 'target', 'no temporary file is left beside it');
+closedir $ld;
+
+# sessions sharing the file take its lock: an entry waits while another
+# holds it, and lands after what that other one wrote
+my $shared = "$tmp/shared/hist";
+$t->start({ %$env, RAILVIB_HISTORY => $shared });
+see(qr/^>$/m, 'a session on a shared history file starts');
+open(my $other, '>>', $shared) or die "$shared: $!";
+flock($other, LOCK_EX) or die "flock: $!";
+$t->line('print("after" .. " the lock")');
+ok(!defined $t->wait_for(qr/^after the lock$/m, 2), 'a statement waits while another session holds the lock');
+syswrite($other, "#1700000000\nfrom_other = 1\n");
+close $other;
+see(qr/^after the lock$/m, 'and runs when it is released');
+like(RVTest::read_file($shared) // '', qr/^from_other = 1\n#\d+\nprint\("after" \.\. " the lock"\)\n\z/m,
+     'its entry comes after the other session\'s');
+$t->press('C-d');
+see(qr/^\[exit 0\]$/m, 'and exits');
 
 # ---- Ctrl-Z and fg: the terminal mode comes back ------------------------
 SKIP: {

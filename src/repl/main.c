@@ -27,6 +27,7 @@
 #include "rvr_run.h"
 
 #define EXIT_USAGE 2
+#define VERSION_LINE "railvib " RAILVIB_VERSION " (" LUA_RELEASE ")"
 
 static const char usage_text[] =
   "usage: railvib [options] [script [args]]\n"
@@ -52,11 +53,6 @@ typedef struct options {
   int script;               /* index of the script in argv; argc if none */
 } options;
 
-/* The outcome of pmain, read by main. */
-typedef struct outcome {
-  int status;               /* exit status */
-} outcome;
-
 /* The whole text for -h; the message, the usage line and a pointer to -h
 ** for a usage error. */
 static void print_usage(FILE *f, const char *bad, const char *why) {
@@ -69,13 +65,12 @@ static void print_usage(FILE *f, const char *bad, const char *why) {
 }
 
 static void print_version(void) {
-  fputs("railvib " RAILVIB_VERSION " (" LUA_RELEASE ")\n", stdout);
+  fputs(VERSION_LINE "\n", stdout);
   fflush(stdout);
 }
 
 static void print_banner(void) {
-  fputs("railvib " RAILVIB_VERSION " (" LUA_RELEASE ")  "
-        "help() lists topics, Tab completes, Ctrl-D exits\n", stdout);
+  fputs(VERSION_LINE "  help() lists topics, Tab completes, Ctrl-D exits\n", stdout);
   fflush(stdout);
 }
 
@@ -192,7 +187,7 @@ static int dolibrary(lua_State *L, const char *spec) {
 static int runargs(lua_State *L, char **argv, int n) {
   for (int i = 1; i < n; i++) {
     const char *a = argv[i];
-    if (a[0] != '-' || (a[1] != 'e' && a[1] != 'l') || a[1] == '-')
+    if (a[0] != '-' || (a[1] != 'e' && a[1] != 'l'))
       continue;
     const char *x = a[2] ? a + 2 : argv[++i];
     int status = (a[1] == 'e') ? dostring(L, x, "=(command line)")
@@ -258,15 +253,15 @@ static int params_doc(lua_State *L, const char *format) {
 static int pmain(lua_State *L) {
   int argc = (int)lua_tointeger(L, 1);
   char **argv = (char **)lua_touserdata(L, 2);
-  outcome *out = (outcome *)lua_touserdata(L, 3);
+  int *exitcode = (int *)lua_touserdata(L, 3);   /* main returns it */
   options o;
-  out->status = EXIT_USAGE;
+  *exitcode = EXIT_USAGE;
   luaL_checkversion(L);
   if (!collectargs(argv, argc, &o)) return 0;
-  out->status = EXIT_FAILURE;
+  *exitcode = EXIT_FAILURE;
   if (o.help) {
     print_usage(stdout, NULL, NULL);
-    out->status = EXIT_SUCCESS;
+    *exitcode = EXIT_SUCCESS;
     return 0;
   }
   if (o.noenv) {                  /* openlibs then ignores LUA_PATH etc. */
@@ -285,7 +280,7 @@ static int pmain(lua_State *L) {
     return 0;
   }
   if (o.paramsdoc != NULL) {
-    out->status = params_doc(L, o.paramsdoc);
+    *exitcode = params_doc(L, o.paramsdoc);
     return 0;
   }
   if (o.warnings) lua_warning(L, "@on", 0);
@@ -304,7 +299,7 @@ static int pmain(lua_State *L) {
   else if (o.script == argc && !o.exec && !o.version) {
     if (dofile(L, NULL) != LUA_OK) return 0;   /* stdin, no prompts */
   }
-  out->status = EXIT_SUCCESS;
+  *exitcode = EXIT_SUCCESS;
   return 0;
 }
 
@@ -314,16 +309,16 @@ int main(int argc, char **argv) {
     rvr_message(argv[0], "cannot create state: not enough memory");
     return EXIT_FAILURE;
   }
-  outcome out = { EXIT_FAILURE };
+  int exitcode = EXIT_FAILURE;
   lua_pushcfunction(L, pmain);
   lua_pushinteger(L, argc);
   lua_pushlightuserdata(L, argv);
-  lua_pushlightuserdata(L, &out);
+  lua_pushlightuserdata(L, &exitcode);
   int status = lua_pcall(L, 3, 0, 0);
   if (status != LUA_OK) {
     rvr_report(L, status);
-    out.status = EXIT_FAILURE;
+    exitcode = EXIT_FAILURE;
   }
   lua_close(L);
-  return out.status;
+  return exitcode;
 }

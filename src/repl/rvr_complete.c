@@ -38,15 +38,6 @@ static const char *const keywords[] = {
   "then", "true", "until", "while", NULL
 };
 
-/* Option names of the response methods, when railvib.options does not
-** list them (it may: railvib.options[method] = {names...}). */
-static const char *const response_opts[] = {
-  "speed", "at", "track", "band", "df", NULL
-};
-static const char *const sweep_opts[] = {
-  "speed", "at", "what", "track", "band", "df", "case", NULL
-};
-
 static int iskeyword(const char *s, size_t n) {
   for (int i = 0; keywords[i]; i++)
     if (strlen(keywords[i]) == n && memcmp(keywords[i], s, n) == 0) return 1;
@@ -78,6 +69,17 @@ static int name_back(const char *line, int i) {
   while (j >= 0 && isname(line[j])) j--;
   j++;
   return (j <= i && isname1(line[j])) ? j : -1;
+}
+
+/* The name of the function that the '{' or quote at line[pos] opens an
+** argument of (f{, f"", f({, f ("): its first index, its length in *len;
+** -1 if there is none. */
+static int callee(const char *line, int pos, size_t *len) {
+  int i = skipspace_back(line, pos - 1);
+  if (i >= 0 && line[i] == '(') i = skipspace_back(line, i - 1);
+  int j = (i >= 0) ? name_back(line, i) : -1;
+  if (j >= 0) *len = (size_t)(i - j + 1);
+  return j;
 }
 
 /* The innermost '{' left open before position pos, skipping balanced
@@ -148,6 +150,24 @@ static void push_railvib(lua_State *L, const char *field) {
   lua_pop(L, 1);
 }
 
+/* Add the strings of railvib.<field>[key] (raw lookups); 0 if that is not
+** a table. */
+static int add_listed(lua_State *L, const context *cx, const char *field,
+                      const char *key, size_t n) {
+  int found = 0;
+  push_railvib(L, field);
+  if (lua_type(L, -1) == LUA_TTABLE) {
+    lua_pushlstring(L, key, n);
+    if (lua_rawget(L, -2) == LUA_TTABLE) {
+      add_strings(L, cx, -1);
+      found = 1;
+    }
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return found;
+}
+
 /* Push the raw metafield of the value at idx, or nil. */
 static int metafield(lua_State *L, int idx, const char *field) {
   if (!lua_getmetatable(L, idx)) { lua_pushnil(L); return LUA_TNIL; }
@@ -175,40 +195,17 @@ static void table_keys(lua_State *L, const context *cx, int idx, int sep) {
   }
 }
 
-/* The names offered by __complete(obj, sep), called protected. */
-static int call_complete(lua_State *L, const context *cx, int idx, int sep) {
+/* The names offered by __complete(obj, sep), called protected (the
+** vehicle's metatable has one). */
+static void call_complete(lua_State *L, const context *cx, int idx, int sep) {
   if (metafield(L, idx, "__complete") != LUA_TFUNCTION) {
     lua_pop(L, 1);
-    return 0;
+    return;
   }
   lua_pushvalue(L, idx);
   lua_pushstring(L, sep == ':' ? ":" : ".");
-  if (lua_pcall(L, 2, 1, 0) == LUA_OK) {
-    int top = lua_gettop(L);
-    add_strings(L, cx, top);
-  }
+  if (lua_pcall(L, 2, 1, 0) == LUA_OK) add_strings(L, cx, -1);
   lua_pop(L, 1);
-  return 1;
-}
-
-/* A vehicle whose metatable has no __complete: its parameters and the
-** methods the contract names, so completion works whatever the binding
-** chose for __index. */
-static void vehicle_fallback(lua_State *L, const context *cx, int idx,
-                             int sep) {
-  int t = metafield(L, idx, "__name");
-  int isveh = t == LUA_TSTRING && strcmp(lua_tostring(L, -1), "railvib.vehicle") == 0;
-  lua_pop(L, 1);
-  if (!isveh) return;
-  push_railvib(L, "vehicle_methods");
-  if (lua_type(L, -1) == LUA_TTABLE) table_keys(L, cx, lua_gettop(L), ':');
-  lua_pop(L, 1);
-  if (sep == '.') {
-    push_railvib(L, "paramnames");
-    add_strings(L, cx, -1);
-    lua_pop(L, 1);
-    add(L, cx, "case", 4);
-  }
 }
 
 /* Everything that can follow obj<sep>: its own keys if a table, names
@@ -226,11 +223,9 @@ static void list_fields(lua_State *L, const context *cx, int idx, int sep,
     lua_rawset(L, VISITED);
     table_keys(L, cx, idx, sep);
   }
-  int completed = call_complete(L, cx, idx, sep);
+  call_complete(L, cx, idx, sep);
   if (metafield(L, idx, "__index") == LUA_TTABLE)
     list_fields(L, cx, lua_gettop(L), sep, depth + 1);
-  else if (!completed && lua_type(L, idx) == LUA_TUSERDATA)
-    vehicle_fallback(L, cx, idx, sep);
   lua_pop(L, 1);
 }
 
@@ -279,59 +274,24 @@ static int push_chain(lua_State *L, const char *line, int sep) {
   return 1;
 }
 
-/* The names a constructor may set: railvib.settable when the binding has
-** it (derived read-only ones like kmc left out), else railvib.paramnames. */
-static void settable_names(lua_State *L, const context *cx) {
-  push_railvib(L, "settable");
-  if (lua_type(L, -1) != LUA_TTABLE) {
-    lua_pop(L, 1);
-    push_railvib(L, "paramnames");
-  }
-  add_strings(L, cx, -1);
-  lua_pop(L, 1);
-  add(L, cx, "case", 4);
-}
-
-/* Keys of the table constructor opened at line[brace], from the name of
-** what it is passed to: vehicle{, :copy{ and :set{ take the settable
-** parameters, :sweep{ those and its options, :method{ that method's
-** options. */
+/* Keys of the table constructor opened at line[brace]: railvib.options of
+** what it is passed to, vehicle{ or a method (:set{, :sweep{, :rms{ ...). */
 static void constructor_keys(lua_State *L, const context *cx, int brace) {
-  int i = skipspace_back(cx->line, brace - 1);
-  if (i >= 0 && cx->line[i] == '(') i = skipspace_back(cx->line, i - 1);
-  int j = (i >= 0) ? name_back(cx->line, i) : -1;
+  size_t n = 0;
+  int j = callee(cx->line, brace, &n);
   if (j < 0) return;
   const char *name = cx->line + j;
-  size_t n = (size_t)(i - j + 1);
-  int method = j >= 1 && cx->line[j - 1] == ':';
-  int params = (n == 7 && memcmp(name, "vehicle", 7) == 0) ||
-               (method && n == 4 && memcmp(name, "copy", 4) == 0) ||
-               (method && n == 3 && memcmp(name, "set", 3) == 0);
-  int sweep = method && n == 5 && memcmp(name, "sweep", 5) == 0;
-  if (params || sweep) settable_names(L, cx);
-  if (!method || params) return;
-  push_railvib(L, "options");
-  if (lua_type(L, -1) == LUA_TTABLE) {
-    lua_pushlstring(L, name, n);
-    lua_rawget(L, -2);
-    if (lua_type(L, -1) == LUA_TTABLE) {
-      add_strings(L, cx, -1);
-      lua_pop(L, 2);
-      return;
-    }
-    lua_pop(L, 1);
-  }
-  lua_pop(L, 1);
-  add_list(L, cx, sweep ? sweep_opts : response_opts);
+  if ((j >= 1 && cx->line[j - 1] == ':') ||
+      (n == 7 && memcmp(name, "vehicle", 7) == 0))
+    add_listed(L, cx, "options", name, n);
 }
 
 /* help "topic" or help("topic"): the topics of the help module, if the
 ** word before the quote at line[q] is a plain `help`. */
 static int help_topics(lua_State *L, const context *cx, int q) {
-  int i = skipspace_back(cx->line, q - 1);
-  if (i >= 0 && cx->line[i] == '(') i = skipspace_back(cx->line, i - 1);
-  int j = (i >= 0) ? name_back(cx->line, i) : -1;
-  if (j < 0 || i - j + 1 != 4 || memcmp(cx->line + j, "help", 4) != 0 ||
+  size_t n = 0;
+  int j = callee(cx->line, q, &n);
+  if (j < 0 || n != 4 || memcmp(cx->line + j, "help", 4) != 0 ||
       (j >= 1 && (cx->line[j - 1] == '.' || cx->line[j - 1] == ':')))
     return 0;
   lua_getfield(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);   /* a plain table */
@@ -359,19 +319,8 @@ static void complete_string(lua_State *L, context *cx) {
   if (i >= 1 && line[i] == '=' && strchr("=~<>", line[i - 1]) == NULL) {
     int e = skipspace_back(line, i - 1);
     int j = (e >= 0) ? name_back(line, e) : -1;
-    if (j >= 0) {
-      push_railvib(L, "enums");
-      if (lua_type(L, -1) == LUA_TTABLE) {
-        lua_pushlstring(L, line + j, (size_t)(e - j + 1));
-        if (lua_rawget(L, -2) == LUA_TTABLE) {
-          add_strings(L, cx, -1);
-          lua_pop(L, 2);
-          return;
-        }
-        lua_pop(L, 1);
-      }
-      lua_pop(L, 1);
-    }
+    if (j >= 0 && add_listed(L, cx, "enums", line + j, (size_t)(e - j + 1)))
+      return;
   }
   cx->filenames = 1;
 }

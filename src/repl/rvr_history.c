@@ -9,6 +9,11 @@
 ** than with append_history, which needs the file to exist and says little
 ** on failure.  Trimming is ours too: history_truncate_file counts lines,
 ** not entries, and could cut a statement in two.
+**
+** Sessions may share the file: appending and trimming hold flock(LOCK_EX)
+** on it, so an entry appended by one is never lost to a trim by another.
+** A history file that is a symbolic link is used through it: its target
+** is the file read, appended to and replaced.
 */
 #include <ctype.h>
 #include <errno.h>
@@ -16,6 +21,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -26,7 +33,7 @@
 #include "rvr_paths.h"
 #include "rvr_run.h"
 
-static char *histfile = NULL;   /* NULL: in memory only */
+static char *histfile = NULL;   /* a link's target; NULL: in memory only */
 static int added = 0;           /* entries appended since the last trim */
 
 static void complain(const char *what) {
@@ -57,34 +64,55 @@ static int write_all(int fd, const char *p, size_t n) {
   return 0;
 }
 
-/* Read the whole file into a buffer from malloc; NULL on failure. */
-static char *slurp(size_t *len) {
-  FILE *f = fopen(histfile, "rb");
-  if (f == NULL) return NULL;
+/* Read all of fd into a buffer from malloc; NULL on failure. */
+static char *slurp(int fd, size_t *len) {
   size_t cap = 4096, n = 0;
   char *buf = malloc(cap);
   while (buf != NULL) {
-    n += fread(buf + n, 1, cap - n, f);
-    if (n < cap) break;
-    char *nb = realloc(buf, cap *= 2);
-    if (nb == NULL) { free(buf); buf = NULL; }
-    else buf = nb;
+    if (n == cap) {
+      char *nb = realloc(buf, cap *= 2);
+      if (nb == NULL) { free(buf); return NULL; }
+      buf = nb;
+    }
+    ssize_t r = read(fd, buf + n, cap - n);
+    if (r == 0) break;
+    if (r > 0) n += (size_t)r;
+    else if (errno != EINTR) { int e = errno; free(buf); errno = e; return NULL; }
   }
-  int bad = ferror(f);
-  fclose(f);
-  if (bad) { free(buf); return NULL; }
   *len = n;
   return buf;
 }
 
+/* Open the file (created if missing) and lock it, waiting for another
+** session's lock.  trim replaces the file by rename: a lock won on a file
+** that was replaced meanwhile is given up and taken on the new one.  Where
+** the file system has no locks, the file is used without. */
+static int open_locked(int flags) {
+  for (;;) {
+    int fd = open(histfile, flags | O_CREAT, 0600);
+    if (fd < 0) return -1;
+    int r;
+    while ((r = flock(fd, LOCK_EX)) != 0 && errno == EINTR) {}
+    struct stat held, now;
+    int replaced = r == 0 && fstat(fd, &held) == 0 &&
+        (stat(histfile, &now) != 0 ? errno == ENOENT
+                                   : held.st_dev != now.st_dev || held.st_ino != now.st_ino);
+    if (!replaced) return fd;
+    close(fd);
+  }
+}
+
 /* Keep the newest RVR_HISTORY_MAX entries of the file, cut at entry
 ** boundaries.  A file without timestamps (one entry per line, as earlier
-** versions wrote) is rewritten with them.  The new file replaces the old
-** by rename, so a failure leaves the old one whole. */
+** versions wrote) is rewritten with them.  The new file, made beside it
+** with mkstemp, replaces the old by rename, so a failure leaves the old
+** one whole; the lock on the old one is kept until then. */
 static void trim(void) {
+  int lock = open_locked(O_RDONLY);
+  if (lock < 0) { complain("cannot open"); return; }
   size_t len;
-  char *buf = slurp(&len);
-  if (buf == NULL) { complain("cannot read"); return; }
+  char *buf = slurp(lock, &len);
+  if (buf == NULL) { close(lock); complain("cannot read"); return; }
   const char *end = buf + len;
   int stamped = stamp_at(buf, end);
   size_t entries = 0;
@@ -94,13 +122,17 @@ static void trim(void) {
     if (stamped ? stamp_at(p, end) : next - p > 1) entries++;
     p = next;
   }
-  if ((stamped || entries == 0) && entries <= RVR_HISTORY_MAX) { free(buf); return; }
+  if ((stamped || entries == 0) && entries <= RVR_HISTORY_MAX) {
+    free(buf);
+    close(lock);
+    return;
+  }
   size_t skip = entries > RVR_HISTORY_MAX ? entries - RVR_HISTORY_MAX : 0;
-  size_t tlen = strlen(histfile) + 32;
+  size_t tlen = strlen(histfile) + sizeof ".XXXXXX";
   char *tmp = malloc(tlen);
-  if (tmp == NULL) { free(buf); return; }
-  snprintf(tmp, tlen, "%s.%ld.tmp", histfile, (long)getpid());
-  int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  if (tmp == NULL) { free(buf); close(lock); return; }
+  snprintf(tmp, tlen, "%s.XXXXXX", histfile);
+  int fd = mkstemp(tmp);                /* 0600, a name nobody else has */
   int bad = fd < 0;
   char stamp[32];
   int slen = snprintf(stamp, sizeof stamp, "#%lld\n", (long long)time(NULL));
@@ -120,13 +152,14 @@ static void trim(void) {
   int e = errno;
   if (fd >= 0 && close(fd) != 0 && !bad) { bad = 1; e = errno; }
   if (!bad && rename(tmp, histfile) != 0) { bad = 1; e = errno; }
+  if (bad && fd >= 0) unlink(tmp);
+  close(lock);
+  free(tmp);
+  free(buf);
   if (bad) {
-    unlink(tmp);
     errno = e;
     complain("cannot rewrite");
   }
-  free(tmp);
-  free(buf);
 }
 
 void rvr_history_open(void) {
@@ -139,6 +172,10 @@ void rvr_history_open(void) {
   int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
   if (fd < 0) { complain("cannot open"); return; }
   close(fd);
+  char *target = realpath(histfile, NULL);   /* through a symbolic link */
+  if (target == NULL) { complain("cannot resolve"); return; }
+  free(histfile);
+  histfile = target;
   trim();
   if (histfile == NULL) return;
   int r = read_history(histfile);
@@ -151,8 +188,8 @@ static int blank(const char *s) {
   return 1;
 }
 
-/* Append one entry, its timestamp line first, in one write so that
-** sessions sharing the file do not interleave. */
+/* Append one entry, its timestamp line first, in one write under the lock
+** so that sessions sharing the file do not interleave. */
 static void append_entry(const char *entry) {
   char stamp[32];
   int slen = snprintf(stamp, sizeof stamp, "#%lld\n", (long long)time(NULL));
@@ -164,7 +201,7 @@ static void append_entry(const char *entry) {
   for (size_t i = (size_t)slen; i < total - 1; i++)   /* \r would end a line */
     if (buf[i] == '\r') buf[i] = ' ';
   buf[total - 1] = '\n';
-  int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
+  int fd = open_locked(O_WRONLY | O_APPEND);
   if (fd < 0) { free(buf); complain("cannot open"); return; }
   ssize_t w = write(fd, buf, total);
   int e = errno;

@@ -4,6 +4,8 @@
 ** one entry, its lines joined with newlines as Lua read them.  Each entry
 ** is appended to the file as its statement completes, so a crash or
 ** os.exit loses nothing; the file keeps the newest RVR_HISTORY_MAX entries.
+** Sessions may share the file (it is locked while written), and a file that
+** is a symbolic link is written through it.
 */
 #ifndef RVR_HISTORY_H
 #define RVR_HISTORY_H

@@ -64,15 +64,6 @@ static void on_line(char *line) {
   rl_callback_handler_remove();   /* terminal back to normal for Lua */
 }
 
-static void set_handler(int sig, void (*h)(int), int flags) {
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = h;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = flags;
-  sigaction(sig, &sa, NULL);
-}
-
 /* Take sig (blocked and pending handling) with its default action: stop
 ** (Ctrl-Z) or end, with the terminal restored first; back from a stop,
 ** readline's terminal mode and the line are restored. */
@@ -81,11 +72,11 @@ static void take_signal(int sig) {
   sigemptyset(&one);
   sigaddset(&one, sig);
   rl_deprep_terminal();
-  set_handler(sig, SIG_DFL, 0);
+  rvr_sethandler(sig, SIG_DFL, 0);
   raise(sig);                               /* pending while blocked... */
   sigprocmask(SIG_UNBLOCK, &one, NULL);     /* ...and acted on here */
   sigprocmask(SIG_BLOCK, &one, NULL);
-  set_handler(sig, on_prompt_signal, 0);
+  rvr_sethandler(sig, on_prompt_signal, 0);
   rl_prep_terminal(1);
   rl_forced_update_display();
 }
@@ -100,7 +91,7 @@ static int rl_getline(const char *prompt, char **out) {
   for (size_t i = 0; i < NPROMPTSIG; i++) {   /* leave ignored ones ignored */
     sigaction(prompt_signals[i], NULL, &old[i]);
     if (old[i].sa_handler != SIG_IGN)
-      set_handler(prompt_signals[i], on_prompt_signal, 0);
+      rvr_sethandler(prompt_signals[i], on_prompt_signal, 0);
   }
   got_int = got_other = 0;
   cb_line = NULL;
@@ -311,7 +302,7 @@ void rvr_repl(lua_State *L) {
     setlocale(LC_CTYPE, "");      /* readline edits UTF-8 as characters */
     rl_catch_signals = 0;         /* signals are ours: see rl_getline */
     rl_catch_sigwinch = 0;
-    set_handler(SIGWINCH, on_prompt_signal, SA_RESTART);
+    rvr_sethandler(SIGWINCH, on_prompt_signal, SA_RESTART);
     rvr_complete_init(L);
     rvr_history_open();
   }
@@ -330,8 +321,7 @@ void rvr_repl(lua_State *L) {
   fflush(stdout);
   if (use_readline) {
     rvr_history_close();
-    set_handler(SIGWINCH, SIG_DFL, 0);
-    rl_callback_handler_remove();
+    rvr_sethandler(SIGWINCH, SIG_DFL, 0);
     clear_history();
   }
   rvr_progname = oldname;

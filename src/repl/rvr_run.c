@@ -9,6 +9,7 @@
 #include <lauxlib.h>
 
 #include "rvl.h"         /* the binding: rvl_open, rvl_interrupted */
+#include "rvl_util.h"    /* rvl_checkinterrupt */
 #include "rvr_run.h"
 
 const char *rvr_progname = "railvib";
@@ -46,16 +47,16 @@ static int msghandler(lua_State *L) {
   return 1;
 }
 
-static void on_sigint(int sig);
-
-static void set_sigint(void (*handler)(int)) {
+void rvr_sethandler(int sig, void (*handler)(int), int flags) {
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = handler;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;          /* no SA_RESTART: a blocked io.read returns */
-  sigaction(SIGINT, &sa, NULL);
+  sa.sa_flags = flags;
+  sigaction(sig, &sa, NULL);
 }
+
+static void on_sigint(int sig);
 
 /* The hook set by the handler.  If the binding's C code already took the
 ** interrupt (it clears the flag when it raises), the hook only removes
@@ -63,11 +64,8 @@ static void set_sigint(void (*handler)(int)) {
 static void stop_hook(lua_State *L, lua_Debug *ar) {
   (void)ar;
   lua_sethook(L, NULL, 0, 0);
-  set_sigint(on_sigint);
-  if (rvl_interrupted) {
-    rvl_interrupted = 0;
-    luaL_error(L, "interrupted!");
-  }
+  rvr_sethandler(SIGINT, on_sigint, 0);
+  rvl_checkinterrupt(L);
 }
 
 /* A first Ctrl-C asks politely (flag and hook); until the hook runs the
@@ -102,9 +100,10 @@ int rvr_docall(lua_State *L, int narg, int nres) {
   rvl_interrupted = 0;
   seen = 0;
   running = L;
-  if (handle) set_sigint(on_sigint);
+  /* no SA_RESTART: an io.read blocked in read(2) returns */
+  if (handle) rvr_sethandler(SIGINT, on_sigint, 0);
   int status = lua_pcall(L, narg, nres, base);
-  if (handle) set_sigint(SIG_DFL);
+  if (handle) rvr_sethandler(SIGINT, SIG_DFL, 0);
   running = NULL;
   lua_sethook(L, NULL, 0, 0);   /* an interrupt not yet seen by Lua */
   rvl_interrupted = 0;

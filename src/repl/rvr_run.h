@@ -26,6 +26,10 @@ int rvr_report(lua_State *L, int status);
 ** SIGINT is back to its default when this returns. */
 int rvr_docall(lua_State *L, int narg, int nres);
 
+/* Set the handler of sig with sigaction: the given sa_flags, no signals
+** blocked while it runs. */
+void rvr_sethandler(int sig, void (*handler)(int), int flags);
+
 /* Nonzero if a Ctrl-C arrived during the last rvr_docall (the terminal
 ** has then echoed "^C" where the cursor was). */
 int rvr_sigint_seen(void);
