@@ -13,20 +13,11 @@ Adds the method to railvib.vehicle_methods when loaded (init.lua requires it).
 
 local M = {}
 
+local core = require("railvib.core")
 local plot = require("railvib.plot")
 local C = plot._canvas
 
-local BETAL = 4.730040744862704   -- first root of cos(b) cosh(b) = 1
-
--- The bending shape X(x) of MODEL.md section 2 for a carbody of length lc
--- (beta and gamma as the core has them, when given).
-function M.shape_X(lc, b, g)
-  b = b or BETAL / lc
-  g = g or (math.sin(BETAL) - math.sinh(BETAL)) / (math.cos(BETAL) - math.cosh(BETAL))
-  return function(x)
-    return math.sin(b * x) + math.sinh(b * x) - g * (math.cos(b * x) + math.cosh(b * x))
-  end
-end
+local NBEAM = 160      -- the beam is drawn through NBEAM + 1 points
 
 local function param(v, name)
   local ok, val = pcall(function() return v[name] end)
@@ -34,26 +25,32 @@ local function param(v, name)
   error("animate: the vehicle has no parameter " .. name, 0)
 end
 
--- The shape as complex numbers per coordinate: {re, im} (im 0 when the
+-- The shape's real and imaginary parts per coordinate (im 0 when the
 -- binding gives only the real parts).
 local coords = {"zc", "thc", "Tc", "zb1", "thb1", "zb2", "thb2"}
 local function complex_shape(m)
-  local s, im = m.shape, m.shape_im
+  local s, si = m.shape, m.shape_im
   if type(s) ~= "table" then error("animate: the mode has no shape", 0) end
-  local out = {}
+  local re, im = {}, {}
   for _, c in ipairs(coords) do
-    local re = s[c]
-    if type(re) ~= "number" then error("animate: the mode shape has no " .. c, 0) end
-    out[c] = {re, type(im) == "table" and type(im[c]) == "number" and im[c] or 0}
+    if type(s[c]) ~= "number" then error("animate: the mode shape has no " .. c, 0) end
+    re[c] = s[c]
+    im[c] = type(si) == "table" and type(si[c]) == "number" and si[c] or 0
   end
-  return out
+  return re, im
+end
+
+-- The deflection of the carbody at point p = {arm = lc/2 - x, X = X(x)} for
+-- the coordinates q (numbers: one phase of the shape, or a frame).
+local function beam(q, p)
+  return q.zc + p.arm * q.thc + p.X * q.Tc
 end
 
 -- One frame at phase t: the picture as a list of lines.
-local function frame(geo, sh, t, W, H, title)
+local function frame(geo, re, im, t, W, H, title)
   local ct, st = math.cos(t), math.sin(t)
   local q = {}
-  for c, z in pairs(sh) do q[c] = z[1] * ct - z[2] * st end  -- Re(z e^{it})
+  for c, z in pairs(re) do q[c] = z * ct - im[c] * st end  -- Re(z e^{it})
   local c = C.new(W, H - 2)
   local dw, dh = c.dw, c.dh
   -- horizontal: the carbody fills the width; vertical: rest lines for body and bogies
@@ -63,10 +60,8 @@ local function frame(geo, sh, t, W, H, title)
   local function py(base, z) return base - z * amp end
   -- carbody beam
   local prev
-  for i = 0, 160 do
-    local x = geo.lc * i / 160
-    local w = q.zc + (geo.lc / 2 - x) * q.thc + geo.X(x) * q.Tc
-    local p = {px(x), py(body0, w)}
+  for _, b in ipairs(geo.beam) do
+    local p = {px(b.x), py(body0, beam(q, b))}
     if prev then
       C.segment(c, prev[1], prev[2], p[1], p[2], 34)
       C.segment(c, prev[1], prev[2] - 1, p[1], p[2] - 1, 34)
@@ -74,15 +69,14 @@ local function frame(geo, sh, t, W, H, title)
     prev = p
   end
   -- bogies: a bar 2ab long at lc1, lc2; a point at x moves zb + (xb - x) thb
-  for i, xb in ipairs({geo.lc1, geo.lc2}) do
-    local zb, thb = q["zb" .. i], q["thb" .. i]
+  for i, pivot in ipairs(geo.pivots) do
+    local xb, zb, thb = pivot.x, q["zb" .. i], q["thb" .. i]
     local x0, x1 = xb - geo.ab, xb + geo.ab
     local y0, y1 = py(bogie0, zb + (xb - x0) * thb), py(bogie0, zb + (xb - x1) * thb)
     C.segment(c, px(x0), y0, px(x1), y1, 31)
     C.segment(c, px(x0), y0 + 1, px(x1), y1 + 1, 31)
     -- the secondary suspension between the bogie and the carbody
-    local wb = q.zc + (geo.lc / 2 - xb) * q.thc + geo.X(xb) * q.Tc
-    local top, bot = py(body0, wb) + 2, py(bogie0, zb) - 1
+    local top, bot = py(body0, beam(q, pivot)) + 2, py(bogie0, zb) - 1
     for y = math.floor(top), math.floor(bot), 2 do C.setdot(c, math.floor(px(xb) + 0.5), y, 32) end
     -- wheels on the rail
     for _, xw in ipairs({x0, x1}) do
@@ -112,40 +106,37 @@ function M.animate(v, k, opts)
       tostring(k)), 0)
   end
   local m = modes[k]
-  local sh = complex_shape(m)
+  local re, im = complex_shape(m)
   local lc, ac, ab = param(v, "lc"), param(v, "ac"), param(v, "ab")
-  local geo = {lc = lc, ab = ab, lc1 = lc / 2 - ac, lc2 = lc / 2 + ac}
-  local okb, beta = pcall(function() return v.beta end)
-  local okg, gamma = pcall(function() return v.gamma end)
-  geo.X = M.shape_X(lc, okb and type(beta) == "number" and beta or nil,
-                    okg and type(gamma) == "number" and gamma or nil)
+  -- the points of the beam and the bogie pivots, with the bending shape there
+  local function point(x) return {x = x, arm = lc / 2 - x, X = core.shape(v, x)} end
+  local geo = {lc = lc, ab = ab, beam = {}, pivots = {point(lc / 2 - ac), point(lc / 2 + ac)}}
+  for i = 0, NBEAM do geo.beam[i + 1] = point(lc * i / NBEAM) end
   -- scale: the largest displacement of any drawn point over a cycle is 1
   local big = 0
-  for i = 0, 40 do
-    local x = lc * i / 40
-    local w = {sh.zc[1] + (lc / 2 - x) * sh.thc[1] + geo.X(x) * sh.Tc[1],
-               sh.zc[2] + (lc / 2 - x) * sh.thc[2] + geo.X(x) * sh.Tc[2]}
-    big = math.max(big, math.sqrt(w[1] ^ 2 + w[2] ^ 2))
+  for _, b in ipairs(geo.beam) do
+    big = math.max(big, math.sqrt(beam(re, b) ^ 2 + beam(im, b) ^ 2))
   end
   for j = 1, 2 do
     for _, s in ipairs({-1, 1}) do
-      local zb, th = sh["zb" .. j], sh["thb" .. j]
-      local re, im = zb[1] + s * ab * th[1], zb[2] + s * ab * th[2]
-      big = math.max(big, math.sqrt(re * re + im * im))
+      local zb, th = "zb" .. j, "thb" .. j
+      big = math.max(big, math.sqrt((re[zb] + s * ab * re[th]) ^ 2 + (im[zb] + s * ab * im[th]) ^ 2))
     end
   end
   geo.amp = big > 0 and 1 / big or 0
 
-  local tty = os.execute("test -t 1") == true and (os.getenv("TERM") or "dumb") ~= "dumb"
+  local tty = plot.isatty(1)
   local cols, lines = plot.term_size()
-  local W = opts.width or math.min(cols, 100)
-  local H = opts.height or math.min(math.max(lines - 1, 10), 16)
-  if math.type(W) ~= "integer" or W < 30 or W > 1000 then
-    error("animate: option 'width': expected an integer in [30, 1000], got " .. tostring(W), 0)
+  -- an integer, as plot takes it (80.0 too)
+  local function size(name, x, lo, hi)
+    if type(x) ~= "number" or math.tointeger(x) == nil or x < lo or x > hi then
+      error(string.format("animate: option '%s': expected an integer in [%d, %d], got %s",
+        name, lo, hi, tostring(x)), 0)
+    end
+    return math.tointeger(x)
   end
-  if math.type(H) ~= "integer" or H < 8 or H > 500 then
-    error("animate: option 'height': expected an integer in [8, 500], got " .. tostring(H), 0)
-  end
+  local W = size("width", opts.width or math.min(cols, 100), 30, 1000)
+  local H = size("height", opts.height or math.min(math.max(lines - 1, 10), 16), 8, 500)
   local frames = opts.frames or ((tty and opts.print ~= false) and math.huge or 1)
   local fps = opts.fps or 20
   if type(frames) ~= "number" or not (frames >= 1) then
@@ -161,17 +152,12 @@ function M.animate(v, k, opts)
     or "(displacements exaggerated)"
   local period = math.max(8, math.floor(fps * 1.5 + 0.5))   -- one cycle in 1.5 s
 
-  local sleep = (railvib and type(railvib.sleep) == "function") and railvib.sleep
-    or function(s)
-      local ok, how, code = os.execute(string.format("sleep %.3f", s))
-      if not ok and how == "signal" and code == 2 then error("interrupted!", 0) end
-    end
   local drawn, last = 0, nil
   local moved = false
   local ok, err = pcall(function()
     if show and tty then io.write("\27[?25l") end
     while drawn < frames do
-      local lines_ = frame(geo, sh, 2 * math.pi * (drawn % period) / period, W, H, title)
+      local lines_ = frame(geo, re, im, 2 * math.pi * (drawn % period) / period, W, H, title)
       last = table.concat(lines_, "\n") .. "\n"
       if show then
         if moved and tty then io.write(string.format("\27[%dA\r", #lines_)) end
@@ -181,15 +167,12 @@ function M.animate(v, k, opts)
         moved = true
       end
       drawn = drawn + 1
-      if drawn < frames then sleep(1 / fps) end
+      if drawn < frames then core.sleep(1 / fps) end
     end
   end)
   if show and tty then io.write("\27[?25h") io.flush() end
   -- a Ctrl-C that arrived between frames may still be pending: it was for us
-  local core = package.loaded["railvib.core"]
-  if not ok and type(core) == "table" and type(core._interrupted) == "function" then
-    pcall(core._interrupted)
-  end
+  if not ok then pcall(core._interrupted) end
   if not ok and not tostring(err):find("interrupted!", 1, true) then error(err, 0) end
   if show then return end      -- at the prompt: nothing more to print
   return drawn, last

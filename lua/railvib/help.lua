@@ -108,7 +108,8 @@ Example:
 add("psd", "the acceleration PSD at a point, as a spectrum", [[
 v:psd{speed = km/h, at = point, track =, band =, df =}  ->  spectrum
 Samples Gc(x, omega) in (m/s^2)^2 s/rad at f = fmin, fmin + df, ... fmax Hz
-(df default 0.01 Hz, at most 200001 samples).  help "spectrum" for the object.
+(df default 0.01 Hz, or the band's width if narrower; at most 200001
+samples).  help "spectrum" for the object.
 
 Example:
   s = v:psd{speed = 200, at = "middle"}
@@ -232,8 +233,9 @@ Example:
   v:rms{speed = 200, band = {0, 100}}]], "options")
 
 add("df", "the sample spacing of psd and frf", [[
-df = Hz, the spacing of the samples of v:psd and v:frf (default 0.01 Hz); at
-most 200001 samples over the band.  rms, nmv and sweep accept it and ignore it.
+df = Hz, the spacing of the samples of v:psd and v:frf (default 0.01 Hz, or
+the band's width if narrower); at most 200001 samples over the band.  rms,
+nmv and sweep accept it and ignore it.
 
 Example:
   v:psd{speed = 200, df = 0.05}]], "options")
@@ -307,6 +309,14 @@ railvib.repl_print(...) is what the prompt uses to show results.
 Example:
   print(railvib.pretty.format({1, 2, {a = 3}}))]], "library")
 
+-- The kind of parameter p in words: "derived, settable", "derived,
+-- read-only", or nil for a stored one (it has a default instead).
+function M.kindtext(p)
+  if p.kind == "settable" then return "derived, settable" end
+  if p.kind == "derived" then return "derived, read-only" end
+  return nil
+end
+
 -- the parameters, from the core's table (never retyped here)
 local function paramtopic(p, ref)
   local lines = {
@@ -316,9 +326,9 @@ local function paramtopic(p, ref)
     lines[#lines + 1] = fmt("default (the paper's Table 1): %.10g %s; allowed: %s", p.default,
                             p.unit, p.range)
   elseif p.kind == "settable" then
-    lines[#lines + 1] = fmt("derived, and settable (allowed: %s)", p.range)
+    lines[#lines + 1] = fmt("%s (allowed: %s)", M.kindtext(p), p.range)
   else
-    lines[#lines + 1] = "derived, read-only"
+    lines[#lines + 1] = M.kindtext(p)
   end
   lines[#lines + 1] = ""
   lines[#lines + 1] = "Example:"

@@ -7,6 +7,7 @@
 
 local core = require "railvib.core"
 local pretty = require "railvib.pretty"
+local help = require "railvib.help"
 
 local fmt, concat = string.format, table.concat
 
@@ -46,20 +47,23 @@ local function csvcell(v)
   return v
 end
 
--- rows: list of lists; written atomically (temp file + rename) by the C side.
--- Errors are raised at the caller's caller (level: the user's t:csv line).
+-- rows: list of lists, a nil cell empty; written atomically (temp file +
+-- rename) by the C side.  Errors name fn and the file and are raised level
+-- levels above the caller (2: the user's t:csv line).
 local function writecsv(fn, path, header, rows, level)
-  local out = {concat(header, ",")}
-  for i, r in ipairs(rows) do
+  local function line(r)
     local cells = {}
     for j = 1, #header do cells[j] = csvcell(r[j] == nil and "" or r[j]) end
-    out[i + 1] = concat(cells, ",")
+    return concat(cells, ",")
   end
+  local out = {line(header)}
+  for i, r in ipairs(rows) do out[i + 1] = line(r) end
   out[#out + 1] = ""
   -- called through pcall, the C side's message has no position of its own
   local ok, msg = pcall(core._writefile, fn, path, concat(out, "\n"))
   if not ok then error(msg, level + 1) end
 end
+core._writecsv = writecsv     -- for railvib.study: one CSV writer
 
 local function checkself(fn, self, kind)
   local mt = getmetatable(self)
@@ -84,8 +88,7 @@ local function cells(list, cols, get)
   for i, r in ipairs(list) do
     local row = {}
     for j, c in ipairs(cols) do
-      local v = get(r, c.key)
-      row[j] = v == nil and "" or v
+      row[j] = get(r, c.key)
     end
     out[i] = row
   end
@@ -139,8 +142,7 @@ types.params = records("params", {
   {key = "symbol", title = "symbol"},
   {key = "value", title = "value", fmt = g6},
   {key = "unit", title = "unit"},
-  {key = "kind", title = "kind", fmt = function(v)
-     return v == "derived" and "derived" or v == "settable" and "derived, settable" or "" end,
+  {key = "kind", title = "kind", fmt = function(_, p) return help.kindtext(p) or "" end,
    align = "l"},
   {key = "meaning", title = "meaning"},
 }, function(self) return "case: " .. tostring(rawget(self, "case")) end)
@@ -158,7 +160,7 @@ do
   local function layout(t)
     local cols, params = {}, rawget(t, "params") or {}
     for _, p in ipairs(params) do
-      cols[#cols + 1] = {key = p, title = p, fmt = p == "case" and nil or g6}
+      cols[#cols + 1] = {key = p, title = p, fmt = p ~= "case" and g6 or nil}
     end
     cols[#cols + 1] = {key = "speed", title = "km/h", fmt = "%g"}
     for _, at in ipairs(rawget(t, "at") or {}) do
@@ -238,12 +240,7 @@ function railvib.paramdoc(format)
   end
   local info = core.paraminfo()
   local out = {}
-  local function dflt(p)
-    if p.default == nil then
-      return p.kind == "settable" and "derived, settable" or "derived, read-only"
-    end
-    return fmt("%.10g", p.default)
-  end
+  local function dflt(p) return p.default and fmt("%.10g", p.default) or help.kindtext(p) end
   if format == "markdown" then
     out[1] = "| name | symbol | unit | default | allowed | meaning |"
     out[2] = "|---|---|---|---|---|---|"
@@ -260,10 +257,8 @@ function railvib.paramdoc(format)
     for _, p in ipairs(info) do
       out[#out + 1] = ".TP"
       out[#out + 1] = ".B " .. roff(p.name)
-      local d = p.default and ("default " .. fmt("%.10g", p.default) .. "; ") or
-                (p.kind == "settable" and "derived, settable; " or "derived, read-only; ")
-      out[#out + 1] = roff(fmt("%s (%s, %s); %sallowed %s.", p.meaning, p.symbol, p.unit, d,
-                               p.range))
+      out[#out + 1] = roff(fmt("%s (%s, %s); %s%s; allowed %s.", p.meaning, p.symbol, p.unit,
+                               p.default and "default " or "", dflt(p), p.range))
     end
   else
     for _, p in ipairs(info) do
@@ -279,7 +274,6 @@ package.loaded["railvib"] = railvib      -- before plot/animate, which may requi
 _G.railvib = railvib
 _G.vehicle = core.vehicle
 
-local help = require "railvib.help"
 help.setup(railvib, core)
 railvib.help = help.help
 railvib.addhelp = help.add
@@ -297,48 +291,19 @@ local function optional(name)
   return mod
 end
 
-local function callable(x)
-  if type(x) == "function" then return x end
-  local mt = type(x) == "table" and getmetatable(x)
-  if type(mt) == "table" and mt.__call then return x end
-  if type(x) == "table" and type(x[1]) ~= "function" then
-    for _, k in ipairs{"plot", "animate"} do
-      if type(rawget(x, k)) == "function" then return rawget(x, k) end
-    end
-  end
-  return nil
-end
-
+-- plot.lua and animate.lua register their help topics themselves, and
+-- animate.lua installs v:animate.
 local plotmod = optional("plot")
-local plotfn = callable(plotmod)
+local plotfn = type(plotmod) == "table" and rawget(plotmod, "plot") or nil
 if plotfn then
   railvib.plot = plotfn
+  railvib.plotlib = plotmod
   _G.plot = plotfn
 else
   _G.plot = function()
     error("plot: the plotting module (lua/railvib/plot.lua) is not installed", 2)
   end
 end
-if type(plotmod) == "table" then railvib.plotlib = plotmod end
-
-local animod = optional("animate")
-local anifn = callable(animod)
-if anifn and rawget(railvib.vehicle_methods, "animate") == nil then
-  railvib.vehicle_methods.animate = anifn
-end
-
--- Help for those modules from their own leading --[[ ... ]] comment, unless
--- they registered a topic themselves.
-local function modulehelp(name, value)
-  if help.topics[name] or value == nil then return end
-  local path = package.searchpath("railvib." .. name, package.path)
-  local f = path and io.open(path)
-  if not f then return end
-  local text = f:read("a"):match("^%-%-%[%[\n?(.-)%]%]")
-  f:close()
-  if text and #text > 0 then help.add(name, text, value) end
-end
-modulehelp("plot", plotfn)
-modulehelp("animate", rawget(railvib.vehicle_methods, "animate"))
+optional("animate")
 
 return railvib

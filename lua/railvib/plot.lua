@@ -27,7 +27,8 @@ opts (all optional)
   points           true: mark the data points in files (few, measured values)
 
 Also used by railvib.animate and railvib.study: M.width(s) (display columns),
-M.term_size(), M.figure(obj, opts) (the curves a plot would draw), M.format,
+M.term_size(), M.isatty(fd), M.shq(s) (a shell word), M.point_names,
+M.figure(obj, opts) (the curves a plot would draw), M.format,
 M.missing_gnuplot (the message), M._canvas (the braille canvas).
 ]]
 
@@ -80,6 +81,7 @@ local point_names = {
   bogie1 = "above bogie 1",
   bogie2 = "above bogie 2",
 }
+M.point_names = point_names
 
 local function point_text(at, x)
   if type(at) == "string" then return point_names[at] or at end
@@ -129,21 +131,9 @@ local function spectrum_peaks(s)
   return out
 end
 
--- The point of a spectrum in words: s.at may be the point as given, or the
--- method s:at(f), in which case the position s.x is matched to the named points.
+-- The point of a spectrum or FRF in words: s.point is the point as given.
 local function spectrum_point(s)
-  local at = field(s, "at")
-  if type(at) == "string" or type(at) == "number" then return point_text(at) end
-  local x, v = field(s, "x"), field(s, "vehicle")
-  if type(x) ~= "number" then return nil end
-  local lc, ac = v and field(v, "lc"), v and field(v, "ac")
-  if type(lc) == "number" and type(ac) == "number" then
-    local tol = 1e-9 * lc
-    if abs(x - lc / 2) < tol then return point_names.middle end
-    if abs(x - (lc / 2 - ac)) < tol then return point_names.bogie1 end
-    if abs(x - (lc / 2 + ac)) < tol then return point_names.bogie2 end
-  end
-  return point_text(nil, x)
+  return point_text(field(s, "point"), field(s, "x"))
 end
 
 local function from_spectrum(s)
@@ -201,9 +191,8 @@ local function from_sweep(t, opts)
                ylabel = what_labels[what] or what, log = false}
   fig.title = string.format("%s, %s", what == "nmv" and "Ride comfort index"
     or what == "rms" and "RMS of acceleration" or what, point_text(at) or "")
-  local rows = res[at]
-  for k = 1, math.max(#rows, 1) do
-    if rows[k] == nil then break end
+  local rows, x = res[at], numbers(speed, "speed")
+  for k = 1, #rows do
     local parts = {}
     for _, name in ipairs(params) do
       if combos[k] and combos[k][name] ~= nil then
@@ -211,10 +200,17 @@ local function from_sweep(t, opts)
       end
     end
     local label = #parts > 0 and table.concat(parts, ", ") or nil
-    fig.series[#fig.series + 1] = {x = numbers(speed, "speed"),
-      y = numbers(rows[k], what), label = label}
+    fig.series[k] = {x = x, y = numbers(rows[k], what), label = label}
   end
   return fig
+end
+
+-- "PSD of carbody acceleration, 200 km/h, middle of the carbody": what, and
+-- the speed sp and point at (words) when known.
+local function sampled_title(what, sp, at)
+  return what .. " of carbody acceleration"
+    .. (type(sp) == "number" and string.format(", %g km/h", sp) or "")
+    .. (at and (", " .. at) or "")
 end
 
 -- Turn whatever was given into {series = {{x, y, label, peaks}}, labels}.
@@ -222,12 +218,8 @@ function M.figure(obj, opts)
   opts = opts or {}
   local fig
   if is_spectrum(obj) then
-    local s = from_spectrum(obj)
-    local sp, at = field(obj, "speed"), spectrum_point(obj)
-    fig = {series = {s}, log = true}
-    fig.title = "PSD of carbody acceleration"
-      .. (type(sp) == "number" and string.format(", %g km/h", sp) or "")
-      .. (at and (", " .. at) or "")
+    fig = {series = {from_spectrum(obj)}, log = true,
+           title = sampled_title("PSD", field(obj, "speed"), spectrum_point(obj))}
   elseif is_frf(obj) or (type(obj) == "table" and #obj > 0 and is_frf(obj[1])) then
     local list = is_frf(obj) and {obj} or obj
     fig = {series = {}, log = true, xlabel = "frequency [Hz]",
@@ -241,10 +233,7 @@ function M.figure(obj, opts)
       for j = 1, n do x[j], y[j] = f[j], m[j] end
       fig.series[i] = {x = x, y = y, label = spectrum_label(h)}
     end
-    local sp, at = field(list[1], "speed"), spectrum_point(list[1])
-    fig.title = "FRF of carbody acceleration"
-      .. (type(sp) == "number" and string.format(", %g km/h", sp) or "")
-      .. (at and (", " .. at) or "")
+    fig.title = sampled_title("FRF", field(list[1], "speed"), spectrum_point(list[1]))
   elseif is_sweep(obj) then
     fig = from_sweep(obj, opts)
   elseif is_data(obj) then
@@ -260,9 +249,7 @@ function M.figure(obj, opts)
       if field(obj[i], "speed") ~= sp then sp = nil end
       if spectrum_point(obj[i]) ~= at then at = nil end
     end
-    fig.title = "PSD of carbody acceleration"
-      .. (type(sp) == "number" and string.format(", %g km/h", sp) or "")
-      .. (at and (", " .. at) or "")
+    fig.title = sampled_title("PSD", sp, at)
   elseif type(obj) == "table" and #obj > 0 and type(obj[1]) == "number" then
     -- a row of numbers, e.g. t.rms.middle[1] of a sweep (x: opts.x, e.g. t.speed)
     if type(opts.x) ~= "table" and opts.x ~= nil then
@@ -449,9 +436,9 @@ local function cut(s, w)
   return table.concat(out)
 end
 
-local function is_tty(fd)
-  local ok = os.execute("test -t " .. fd)
-  return ok == true
+-- Is file descriptor fd a terminal that can show more than plain text?
+function M.isatty(fd)
+  return (os.getenv("TERM") or "dumb") ~= "dumb" and os.execute("test -t " .. fd) == true
 end
 
 ---------------------------------------------------------------- canvas
@@ -661,7 +648,7 @@ local function yticks(fig, lo, hi, n, explicit)
     end
   else
     local vals, step
-    if explicit then _, _, vals, step = linticks(lo, hi, n, false)
+    if explicit then vals, step = select(3, linticks(lo, hi, n, false))
     else lo, hi, vals, step = linticks(lo, hi, n, true) end
     for _, v in ipairs(vals) do t[#t + 1] = {v, fmt_num(v, step)} end
   end
@@ -690,8 +677,7 @@ local function terminal(fig, opts)
   end
   local colored = opts.color
   if colored == nil then
-    colored = opts.print ~= false and os.getenv("NO_COLOR") == nil
-      and (os.getenv("TERM") or "dumb") ~= "dumb" and is_tty(1)
+    colored = opts.print ~= false and os.getenv("NO_COLOR") == nil and M.isatty(1)
   end
 
   local xlo, xhi, ylo, yhi = ranges(fig, opts)
@@ -931,7 +917,9 @@ end
 
 ---------------------------------------------------------------- files
 
+-- a shell single-quoted word
 local function shq(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
+M.shq = shq
 local function gq(s)  -- a gnuplot double-quoted string
   return '"' .. tostring(s):gsub('\\', '\\\\'):gsub('"', '\\"') .. '"'
 end
@@ -1075,11 +1063,10 @@ local function file_plot(fig, opts)
       g[#g + 1] = "set format y '10^{%L}'"
     end
     g[#g + 1] = string.format("set xrange [%.17g:%.17g]", xlo, xhi)
-    if fig.log then
-      g[#g + 1] = string.format("set yrange [%.17g:%.17g]", 10 ^ floor(ylo + 1e-9),
-        10 ^ ceil(yhi - 1e-9 + 0.0) * (opts.ylim and 1 or 1.5))
-    elseif opts.ylim then
-      g[#g + 1] = string.format("set yrange [%.17g:%.17g]", ylo, yhi)
+    if opts.ylim then     -- as given, as the terminal plot draws them
+      g[#g + 1] = string.format("set yrange [%.17g:%.17g]", opts.ylim[1], opts.ylim[2])
+    elseif fig.log then   -- whole decades, room above for the peak labels
+      g[#g + 1] = string.format("set yrange [%.17g:%.17g]", 10 ^ ya, 10 ^ yb)
     elseif ylo == 0 then
       g[#g + 1] = "set yrange [0:*]"
     end
@@ -1091,10 +1078,9 @@ local function file_plot(fig, opts)
     end
     local parts = {}
     for i, s in ipairs(fig.series) do
-      parts[#parts + 1] = string.format("%s index %d using 1:2 with " .. (opts.points and "linespoints pt 7 ps 0.8" or "lines")
-          .. " lw 2 lc %s title %s noenhanced",
-        i == 1 and gsq(data) or "''", blocks[i], color(i), s.label and gq(s.label) or "notitle")
-      if not s.label then parts[#parts] = parts[#parts]:gsub(" title notitle noenhanced", " notitle") end
+      parts[#parts + 1] = string.format("%s index %d using 1:2 with %s lw 2 lc %s %s",
+        i == 1 and gsq(data) or "''", blocks[i], opts.points and "linespoints pt 7 ps 0.8" or "lines",
+        color(i), s.label and ("title " .. gq(s.label) .. " noenhanced") or "notitle")
     end
     g[#g + 1] = "plot " .. table.concat(parts, ", \\\n     ")
     g[#g + 1] = "set output"

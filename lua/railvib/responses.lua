@@ -3,7 +3,7 @@ railvib.responses -- the RMS and NMV studies of the paper's Figures 11-18, one
 routine for both measures (scripts/fig11_14.lua and fig15_18.lua call it):
 
   responses.run(o, {what = "rms", figures = {11, 12, 13, 14}, table = 2,
-                    quoted = {middle = {[180] = 6.9}}, paper_max = {middle = {value = 8.9}}})
+                    quoted = study.paper.fig13, paper_max = study.paper.fig14})
 
   figures[1]: the measure over 10..200 km/h and ktr = 10..20 MN/m (damped rod);
   figures[2] and the table: 160, 180, 200 km/h, no rod vs ktr = 10, 15, 20 MN/m;
@@ -35,17 +35,19 @@ function responses.run(o, spec)
   end
   for i, at in ipairs(points) do
     local rows = {}
+    local curves = {study.row(none, what, at), study.row(rod, what, at, {ktr = 10e6}),
+                    study.row(rod, what, at, {ktr = 15e6}), study.row(rod, what, at, {ktr = 20e6})}
     for j, speed in ipairs(speeds) do
       if speed % 20 == 0 then
-        rows[#rows + 1] = {speed, show(study.row(none, what, at)[j]),
-          show(study.row(rod, what, at, {ktr = 10e6})[j]), show(study.row(rod, what, at, {ktr = 15e6})[j]),
-          show(study.row(rod, what, at, {ktr = 20e6})[j])}
+        local r = {speed}
+        for k, c in ipairs(curves) do r[k + 1] = show(c[j]) end
+        rows[#rows + 1] = r
       end
     end
     study.section(string.format("Figure %d%s -- %s, %s", F[1], ("ab"):sub(i, i), unit, study.points[at]))
     study.table{head = {"km/h", "no rod", "ktr = 10", "ktr = 15", "ktr = 20 MN/m"}, rows = rows}
     -- the figure: no rod and every stiffness (in the terminal: 10, 15, 20 MN/m)
-    local all, few = {{x = speeds, y = study.row(none, what, at), label = "no rod", color = "black"}}, {}
+    local all, few = {{x = speeds, y = curves[1], label = "no rod", color = "black"}}, {}
     few[1] = all[1]
     for k, combo in ipairs(rod.combos) do
       all[#all + 1] = {x = speeds, y = rod[what][at][k],
@@ -59,24 +61,20 @@ function responses.run(o, spec)
 
   -- Figure 12/16 and Table 2/3: the three speeds of the paper.
   local three = study.paper.speeds
-  local t = vehicle():sweep{speed = {values = three}, case = {values = {"none", "damped"}},
-                            ktr = {values = study.paper.ktr}, at = points, what = {what}}
-  local rows, csv, marks = {}, {}, {}
+  local tables, t = study.paper_tables(what)
+  local rows, csv = {}, {}
+  local lines = {}      -- [at] = {none = the row over speed, damped = {a row per ktr}}
   for _, at in ipairs(points) do
-    for j, speed in ipairs(three) do
-      local base = study.row(t, what, at, {case = "none"})[j]
-      local r = {at, speed, show(base)}
-      for i, ktr in ipairs(study.paper.ktr) do
-        local val = study.row(t, what, at, {case = "damped", ktr = ktr})[j]
-        local ours = study.pct(val, base)
-        local paper = study.paper["table" .. spec.table][at][speed][i]
-        local diff, rel, _, mark = study.compare(paper, ours, "pct")
-        for ch in mark:gmatch(".") do marks[ch] = true end
-        r[#r + 1] = string.format("%6.2f/%6.2f%-2s", paper, ours, mark)
-        csv[#csv + 1] = {at, speed, ktr, base, val, paper, ours, diff, rel, mark}
-      end
-      rows[#rows + 1] = r
+    lines[at] = {none = study.row(t, what, at, {case = "none"}), damped = {}}
+    for i, ktr in ipairs(study.paper.ktr) do
+      lines[at].damped[i] = study.row(t, what, at, {case = "damped", ktr = ktr})
     end
+  end
+  for _, e in ipairs(tables["table" .. spec.table]) do
+    if e.i == 1 then rows[#rows + 1] = {e.at, e.speed, show(e.none)} end
+    local r = rows[#rows]
+    r[#r + 1] = string.format("%6.2f/%6.2f%-2s", e.paper, e.ours, e.mark)
+    csv[#csv + 1] = {e.at, e.speed, e.ktr, e.none, e.damped, e.paper, e.ours, e.diff, e.rel, e.mark}
   end
   study.section(string.format("Figure %d and Table %d -- increase of the %s due to the rod [%%], paper / railvib",
     F[2], spec.table, W))
@@ -86,10 +84,10 @@ function responses.run(o, spec)
     "railvib_pct", "diff_points", "rel_pct", "mark"}, csv)
   -- the figure: the measure at the three speeds, no rod and the three stiffnesses
   for i, at in ipairs(points) do
-    local curves = {{x = three, y = study.row(t, what, at, {case = "none"}), label = "no rod"}}
+    local curves = {{x = three, y = lines[at].none, label = "no rod"}}
     local fcsv = {}
-    for _, ktr in ipairs(study.paper.ktr) do
-      curves[#curves + 1] = {x = three, y = study.row(t, what, at, {case = "damped", ktr = ktr}),
+    for k, ktr in ipairs(study.paper.ktr) do
+      curves[#curves + 1] = {x = three, y = lines[at].damped[k],
                              label = string.format("ktr = %g MN/m", ktr / 1e6)}
     end
     for j, speed in ipairs(three) do
@@ -107,12 +105,13 @@ function responses.run(o, spec)
     case = {values = {"none", "damped", "undamped"}}, at = points, what = {what}}
   local quoted = spec.quoted
   rows, csv = {}, {}
-  local marks13 = {}
+  local marks13, lines13 = {}, {}     -- lines13[at][case]: the row over speed
   for _, at in ipairs(points) do
+    local byc = {}
+    for _, c in ipairs{"none", "damped", "undamped"} do byc[c] = study.row(t13, what, at, {case = c}) end
+    lines13[at] = byc
     for j, speed in ipairs(three) do
-      local n = study.row(t13, what, at, {case = "none"})[j]
-      local d = study.row(t13, what, at, {case = "damped"})[j]
-      local u = study.row(t13, what, at, {case = "undamped"})[j]
+      local n, d, u = byc.none[j], byc.damped[j], byc.undamped[j]
       local inc, paper = study.pct(u, d), quoted[at][speed]
       local mark = ""
       if paper then
@@ -132,7 +131,7 @@ function responses.run(o, spec)
   for i, at in ipairs(points) do
     local curves = {}
     for _, c in ipairs({{"none", "no rod"}, {"damped", "damped rod"}, {"undamped", "undamped rod"}}) do
-      curves[#curves + 1] = {x = three, y = study.row(t13, what, at, {case = c[1]}), label = c[2]}
+      curves[#curves + 1] = {x = three, y = lines13[at][c[1]], label = c[2]}
     end
     study.figure(o, "fig" .. F[3] .. ("ab"):sub(i, i), curves, {title = string.format(
       "%s, %s, ktr = 20 MN/m", W, study.points[at]), xlabel = "velocity [km/h]", ylabel = unit,

@@ -22,12 +22,16 @@ percentages, the paper's published numbers and a progress line.
   study.row(t, "rms", "middle", {ktr = 20e6}) -- one curve of a sweep result
   study.grid(o), study.values{10, 200, 1}    -- the paper's speed and ktr grids
   study.progress(i, n, what) -- a progress line, on a terminal, after 0.5 s
-  study.paper                -- Tables 2 and 3 as the paper prints them
+  study.paper                -- every number the paper publishes (Figures 6-18,
+                             -- Tables 2 and 3), as it prints them
+  study.pitch_peak(v, speed) -- the carbody-pitch peak above bogie 1: psd, f
+  study.paper_tables(what)   -- Tables 2 and 3 beside railvib's (one sweep)
 ]]
 
 local study = {}
 
 local plotmod = require("railvib.plot")
+local core = require("railvib.core")
 
 ---------------------------------------------------------------- command line
 
@@ -43,9 +47,7 @@ options:
   --quick       small grids (also RAILVIB_QUICK=1)
   --help        this text]]
 
-local function isatty(fd)
-  return (os.getenv("TERM") or "dumb") ~= "dumb" and os.execute("test -t " .. fd) == true
-end
+local isatty = plotmod.isatty
 study.isatty = isatty
 
 -- Parse the script's arguments; exits with status 2 on a usage error.
@@ -92,10 +94,8 @@ function study.args(argv, name, what, allow)
   return o
 end
 
-local function shq(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
-
 function study.mkdir(dir)
-  return os.execute("mkdir -p " .. shq(dir)) == true
+  return os.execute("mkdir -p " .. plotmod.shq(dir)) == true
 end
 
 ---------------------------------------------------------------- numbers
@@ -206,27 +206,12 @@ function study.table(t)
   return s
 end
 
--- Write rows as CSV into the --csv folder (atomically: temp file, rename).
+-- Write rows as CSV into the --csv folder, as t:csv writes (atomically);
+-- an error names the file.
 function study.csv(o, name, head, rows)
   if not o.csv then return nil end
   local path = o.csv .. "/" .. name .. ".csv"
-  local tmp = path .. ".tmp"
-  local f = assert(io.open(tmp, "w"))
-  local function field(v)
-    if type(v) == "number" then return string.format("%.15g", v) end
-    v = tostring(v == nil and "" or v)
-    if v:find('[,"\n]') then v = '"' .. v:gsub('"', '""') .. '"' end
-    return v
-  end
-  local function row(r)
-    local out = {}
-    for j = 1, #head do out[j] = field(r[j]) end
-    f:write(table.concat(out, ","), "\n")
-  end
-  row(head)
-  for _, r in ipairs(rows) do row(r) end
-  f:close()
-  assert(os.rename(tmp, path))
+  core._writecsv("study.csv", path, head, rows, 2)
   return path
 end
 
@@ -237,13 +222,11 @@ local warned_gnuplot = false
 function study.figure(o, name, obj, popts, termobj)
   popts = popts or {}
   if o.term then
-    local t = {}
-    for k, v in pairs(popts) do t[k] = v end
-    plotmod.plot(termobj or obj, t)
+    plotmod.plot(termobj or obj, popts)
     print()
   end
   if o.plot then
-    local t = {}
+    local t = {}      -- popts with out: the caller's table is left as it was
     for k, v in pairs(popts) do t[k] = v end
     t.out = o.plot .. "/" .. name .. "." .. o.fmt
     local ok, err = pcall(plotmod.plot, obj, t)
@@ -270,8 +253,7 @@ function study.progress(i, n, what)
     progress_start = os.clock()
     progress_cols = (plotmod.term_size())
   end
-  if os.clock() - progress_start < 0.5 and i < n then return end
-  if i >= n and os.clock() - progress_start < 0.5 then return end
+  if os.clock() - progress_start < 0.5 then return end
   local label = what and what ~= "" and (what .. " ") or ""
   local room = (progress_cols or 80) - 1 - plotmod.width(label) - #"[] 100%"
   local w = math.min(30, room)
@@ -290,7 +272,7 @@ end
 ---------------------------------------------------------------- the model
 
 -- The names the paper uses for the carbody points.
-study.points = {middle = "middle of the carbody", bogie1 = "above bogie 1"}
+study.points = plotmod.point_names
 
 -- Speeds and stiffnesses of the paper's sweeps (smaller with --quick).
 function study.grid(o)
@@ -300,10 +282,15 @@ function study.grid(o)
   return {10, 200, 1}, {10e6, 20e6, 1e6}
 end
 
--- A list {from, to, step} -> the values, as the sweep makes them.
+-- A list {from, to, step} -> the values, as the sweep makes them
+-- (rvl_nsamples and rvl_fillgrid in src/lua/rvl_opts.c: a step count within
+-- 1e-9 of a whole number is that number, and then the last value is to).
 function study.values(r)
-  local out, n = {}, math.floor((r[2] - r[1]) / r[3] + 1e-9)
-  for i = 0, n do out[#out + 1] = r[1] + i * r[3] end
+  local k = (r[2] - r[1]) / r[3]
+  local n = math.floor(k + 1e-9 * (k + 1))
+  local out = {}
+  for i = 0, n do out[i + 1] = r[1] + i * r[3] end
+  if n > 0 and math.abs(k - n) <= 1e-9 * (k + 1) then out[#out] = r[2] end
   return out
 end
 
@@ -357,10 +344,34 @@ end
 
 ---------------------------------------------------------------- the paper
 
--- What the paper publishes (Dumitriu & Apostol 2023; MODEL.md section 9).
+-- What the paper publishes (Dumitriu & Apostol 2023; MODEL.md section 9 and the
+-- rest of its text).  Lists over ktr follow study.paper.ktr (10, 15, 20 MN/m).
 study.paper = {
   speeds = {160, 180, 200},
   ktr = {10e6, 15e6, 20e6},
+  -- Figure 6, 200 km/h: the PSD peaks the text names [Hz]; in the middle of the
+  -- carbody without a rod (bogie pitch: ktr 10), above bogie 1 without a rod and
+  -- with ktr = 10, 15, 20
+  fig6_peaks = {bounce = 1.17, bogie_bounce = 6.65, bending = 8, bogie_pitch = 9.63,
+                pitch_none = 1.46, pitch = {1.72, 1.81, 1.89}},
+  -- Figure 6, middle, 200 km/h: increase of the PSD [%] at 8 Hz, damped rod vs
+  -- none, for each ktr; at 9.63 Hz, ktr 20 vs 10 ("approximately")
+  fig6_8hz = {43.34, 115.29, 154.95},
+  fig6_963 = 400,
+  -- Figure 7, ktr 20, 200 km/h: increase of the PSD without rod damping [%]
+  fig7 = {{at = "middle", f = 8, pct = 3.3}, {at = "middle", f = 9.63, pct = 11.8},
+          {at = "bogie1", f = 1.89, pct = 4.7}},
+  -- Figure 8, 200 km/h: the largest increase of the PSD without rod damping
+  -- over ktr [%] and the ktr where it lies; (a) middle, 8 Hz, (b) middle,
+  -- 9.63 Hz, (c) above bogie 1, the carbody-pitch peak
+  fig8 = {{diagram = "a", ctr = 25e3, pct = 10.2, ktr = 10e6},
+          {diagram = "a", ctr = 50e3, pct = 13.2, ktr = 11e6},
+          {diagram = "b", ctr = 25e3, pct = 12, ktr = 19e6},
+          {diagram = "b", ctr = 50e3, pct = 21.8, ktr = 20e6},
+          {diagram = "c", ctr = 50e3, pct = 12.36, ktr = 10e6}},
+  -- Figures 9 and 10, middle: increase of the PSD from ktr 10 to 20 [%]
+  fig9_10 = {{f = 8, speed = 121, pct = 19}, {f = 8, speed = 158, pct = 28.8},
+             {f = 9.63, speed = 147, pct = 432.8}, {f = 9.63, speed = 190, pct = 422.7}},
   -- Table 2: increase of RMS, damped vs none, percent [point][speed][ktr]
   table2 = {
     middle = {[160] = {125.06, 172.38, 195.77}, [180] = {73.17, 129.45, 176.06},
@@ -375,6 +386,57 @@ study.paper = {
     bogie1 = {[160] = {42.21, 62.13, 72.94}, [180] = {28.90, 51.78, 72.26},
               [200] = {21.90, 34.66, 45.54}},
   },
+  -- Figures 13 and 17, ktr 20: increase of RMS and NMV without rod damping
+  -- [%] [point][speed]; Figures 14 and 18: its largest value over speed
+  -- (Figure 18: "almost")
+  fig13 = {middle = {[180] = 6.9}, bogie1 = {[180] = 2.81}},
+  fig14 = {middle = {value = 8.9}, bogie1 = {value = 2.9}},
+  fig17 = {middle = {[160] = 5.6, [180] = 3.3, [200] = 3.1},
+           bogie1 = {[160] = 4.2, [180] = 5.3, [200] = 1.95}},
+  fig18 = {middle = {value = 10, note = "approximately"},
+           bogie1 = {value = 6, note = "approximately"}},
 }
+
+-- The highest point of the carbody-pitch peak above bogie 1 (Figure 8 (c)):
+-- its PSD and frequency.
+function study.pitch_peak(v, speed)
+  local s = v:psd{speed = speed, at = "bogie1", band = {1, 3}, df = 0.005}
+  local p = study.peak(s, "carbody pitch", 1.8)
+  return p.psd, p.f
+end
+
+-- Tables 2 and 3 beside railvib's: the increase of RMS (Table 2) and NMV
+-- (Table 3) due to the rod, damped vs none, from one sweep at the paper's
+-- speeds and stiffnesses.  what: "rms", "nmv" or a list of them.
+-- Returns {table2 = entries, table3 = ...} (those asked for) and the sweep
+-- result; the entries in the paper's order (point, speed, ktr), each
+-- {what, at, speed, ktr, i (its index), none, damped (the measure), paper,
+-- ours (the increase in %)} and study.compare's diff, rel, far, mark.
+function study.paper_tables(what)
+  local whats = type(what) == "table" and what or {what}
+  local P, points = study.paper, {"middle", "bogie1"}
+  local t = vehicle():sweep{speed = {values = P.speeds}, case = {values = {"none", "damped"}},
+                            ktr = {values = P.ktr}, at = points, what = whats}
+  local out = {}
+  for _, w in ipairs(whats) do
+    local name = w == "rms" and "table2" or "table3"
+    local list = {}
+    for _, at in ipairs(points) do
+      local none, damped = study.row(t, w, at, {case = "none"}), {}
+      for i, ktr in ipairs(P.ktr) do damped[i] = study.row(t, w, at, {case = "damped", ktr = ktr}) end
+      for j, speed in ipairs(P.speeds) do
+        for i, ktr in ipairs(P.ktr) do
+          local e = {what = w, at = at, speed = speed, ktr = ktr, i = i, none = none[j],
+                     damped = damped[i][j], paper = P[name][at][speed][i],
+                     ours = study.pct(damped[i][j], none[j])}
+          e.diff, e.rel, e.far, e.mark = study.compare(e.paper, e.ours, "pct")
+          list[#list + 1] = e
+        end
+      end
+    end
+    out[name] = list
+  end
+  return out, t
+end
 
 return study

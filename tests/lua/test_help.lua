@@ -48,6 +48,14 @@ T.is(H.text(v), H.text("vehicle"), "help(v)")
 T.is(H.text(v:psd{speed = 100, df = 1}), H.text("spectrum"), "help(s)")
 T.is(H.text(v:modes()), H.text("modes"), "help(modes list)")
 T.is(H.text(v:sweep{speed = 100}), H.text("sweep"), "help(sweep result)")
+-- plot.lua and animate.lua register their own topics (and install v:animate)
+for _, name in ipairs{"plot", "animate", "studies"} do
+  T.ok(H.text(name) and H.text(name):find("Example:", 1, true), "help '" .. name .. "' has an example")
+end
+T.is(H.text(plot), H.text("plot"), "help(plot)")
+T.is(type(v.animate), "function", "v:animate is installed")
+T.is(H.text(v.animate), H.text("animate"), "help(v.animate)")
+T.ok(not H.text("plot"):find("Also used by", 1, true), "help 'plot' is the topic, not plot.lua's comment")
 local none, msg = H.text("nvm")
 T.ok(none == nil and msg:find('no topic "nvm"', 1, true) and msg:find('did you mean "nmv"', 1, true),
      "help 'nvm': near miss")
