@@ -57,31 +57,19 @@ study.csv(o, "default_responses",
 
 -- Tables 2 and 3: the increase due to the rod (damped vs none), ktr = 10, 15, 20 MN/m,
 -- from one sweep over case, stiffness and speed.
-local t = vehicle():sweep{speed = {values = speeds}, case = {values = {"none", "damped"}},
-                          ktr = {values = study.paper.ktr}, at = points, what = {"rms", "nmv"}}
-local function value(what, at, case, ktr, j)
-  return study.row(t, what, at, case == "none" and {case = "none"} or {case = case, ktr = ktr})[j]
-end
-
+local tables = study.paper_tables{"rms", "nmv"}
 local marks = {}
 csv = {}
-for _, tab in ipairs({{"table2", "rms", "Table 2 -- increase of RMS due to the rod [%]"},
-                      {"table3", "nmv", "Table 3 -- increase of NMV due to the rod [%]"}}) do
-  study.section(tab[3] .. "   paper / railvib")
+for _, tab in ipairs({{"table2", "Table 2 -- increase of RMS due to the rod [%]"},
+                      {"table3", "Table 3 -- increase of NMV due to the rod [%]"}}) do
+  study.section(tab[2] .. "   paper / railvib")
   rows = {}
-  for _, at in ipairs(points) do
-    for j, speed in ipairs(speeds) do
-      local r = {at, speed}
-      for i, ktr in ipairs(study.paper.ktr) do
-        local ours = study.pct(value(tab[2], at, "damped", ktr, j), value(tab[2], at, "none", 0, j))
-        local paper = study.paper[tab[1]][at][speed][i]
-        local diff, rel, _, mark = study.compare(paper, ours, "pct")
-        for ch in mark:gmatch(".") do marks[ch] = true end
-        r[#r + 1] = string.format("%6.2f / %6.2f %-2s", paper, ours, mark)
-        csv[#csv + 1] = {tab[1], at, speed, ktr, paper, ours, diff, rel, mark}
-      end
-      rows[#rows + 1] = r
-    end
+  for _, e in ipairs(tables[tab[1]]) do
+    if e.i == 1 then rows[#rows + 1] = {e.at, e.speed} end
+    local r = rows[#rows]
+    r[#r + 1] = string.format("%6.2f / %6.2f %-2s", e.paper, e.ours, e.mark)
+    for ch in e.mark:gmatch(".") do marks[ch] = true end
+    csv[#csv + 1] = {tab[1], e.at, e.speed, e.ktr, e.paper, e.ours, e.diff, e.rel, e.mark}
   end
   study.table{head = {"point", "km/h", "ktr = 10 MN/m", "ktr = 15 MN/m", "ktr = 20 MN/m"},
               rows = rows}

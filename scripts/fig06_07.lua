@@ -66,12 +66,11 @@ local function increase(rows, csv, what, paper, inc, note)
 end
 local head = {"what", "paper_pct", "paper_note", "railvib_pct", "mark"}
 local rows, csv = {}, {}
-local paper8 = {43.34, 115.29, 154.95}
-for i = 2, 4 do
+for i = 2, 4 do         -- fig6[2 .. 4]: ktr = 10, 15, 20 MN/m, as study.paper.ktr
   local inc = study.pct(gc(fig6[i][2], "middle", 8), gc(fig6[1][2], "middle", 8))
-  increase(rows, csv, "at 8 Hz, " .. fig6[i][1] .. " vs none", paper8[i - 1], inc)
+  increase(rows, csv, "at 8 Hz, " .. fig6[i][1] .. " vs none", study.paper.fig6_8hz[i - 1], inc)
 end
-increase(rows, csv, "at 9.63 Hz, ktr20 vs ktr10", 400,
+increase(rows, csv, "at 9.63 Hz, ktr20 vs ktr10", study.paper.fig6_963,
   study.pct(gc(fig6[4][2], "middle", 9.63), gc(fig6[2][2], "middle", 9.63)), "approximately")
 study.table{head = {"PSD increase", "paper [%]", "railvib [%]", ""}, rows = rows,
   note = anymark and study.legend("PSD values") or nil}
@@ -81,9 +80,9 @@ figure(7, fig7)
 
 study.section("Figure 7 -- increase of the PSD without rod damping (ktr = 20 MN/m)")
 rows, csv, anymark = {}, {}, false
-for _, r in ipairs({{"middle", 8, 3.3}, {"middle", 9.63, 11.8}, {"bogie1", 1.89, 4.7}}) do
-  local inc = study.pct(gc(fig7[2][2], r[1], r[2]), gc(fig7[1][2], r[1], r[2]))
-  increase(rows, csv, string.format("%s at %g Hz", r[1], r[2]), r[3], inc)
+for _, q in ipairs(study.paper.fig7) do
+  local inc = study.pct(gc(fig7[2][2], q.at, q.f), gc(fig7[1][2], q.at, q.f))
+  increase(rows, csv, string.format("%s at %g Hz", q.at, q.f), q.pct, inc)
 end
 study.table{head = {"undamped vs damped", "paper [%]", "railvib [%]", ""}, rows = rows,
   note = anymark and study.legend("PSD values") or nil}

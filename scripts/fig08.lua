@@ -14,13 +14,6 @@ local _, kgrid = study.grid(o)
 local ktrs = study.values(kgrid)
 local ctrs = {25e3, 50e3}
 
--- The highest point of the carbody-pitch peak above bogie 1.
-local function pitch_peak(v)
-  local s = v:psd{speed = speed, at = "bogie1", band = {1, 3}, df = 0.005}
-  local p = study.peak(s, "carbody pitch", 1.8)
-  return p.psd, p.f
-end
-
 local rows, csv = {}, {}
 local curves = {a = {}, b = {}, c = {}}
 for _, ctr in ipairs(ctrs) do
@@ -29,16 +22,16 @@ for _, ctr in ipairs(ctrs) do
   end
 end
 for i, ktr in ipairs(ktrs) do
+  -- the rod without damping, against which each ctr is compared
   local undamped = vehicle{ktr = ktr, case = "undamped"}
+  local u8, u963 = study.gc(undamped, speed, "middle", 8), study.gc(undamped, speed, "middle", 9.63)
+  local pu, fu = study.pitch_peak(undamped, speed)
   local r = {ktr / 1e6}
   for j, ctr in ipairs(ctrs) do
     local damped = vehicle{ktr = ktr, ctr = ctr}
-    local a = study.pct(study.gc(undamped, speed, "middle", 8), study.gc(damped, speed, "middle", 8))
-    local b = study.pct(study.gc(undamped, speed, "middle", 9.63),
-                        study.gc(damped, speed, "middle", 9.63))
-    local pu, fu = pitch_peak(undamped)
-    local pd = pitch_peak(damped)
-    local c = study.pct(pu, pd)
+    local a = study.pct(u8, study.gc(damped, speed, "middle", 8))
+    local b = study.pct(u963, study.gc(damped, speed, "middle", 9.63))
+    local c = study.pct(pu, (study.pitch_peak(damped, speed)))
     r[#r + 1], r[#r + 2], r[#r + 3] = study.f(a, 2), study.f(b, 2), study.f(c, 2)
     csv[#csv + 1] = {ktr, ctr, a, b, c, fu}
     for key, val in pairs({a = a, b = b, c = c}) do
@@ -64,18 +57,17 @@ local function maximum(key, j)
   return cv.y[best], cv.x[best]
 end
 study.section("Figure 8 -- the largest increases, paper vs railvib")
-local quoted = {
-  {"a", 1, 10.2, 10}, {"a", 2, 13.2, 11}, {"b", 1, 12, 19}, {"b", 2, 21.8, 20}, {"c", 2, 12.36, 10},
-}
+local column = {}         -- ctr -> its curve
+for j, ctr in ipairs(ctrs) do column[ctr] = j end
 rows, csv = {}, {}
 local anymark = false
-for _, q in ipairs(quoted) do
-  local val, at = maximum(q[1], q[2])
-  local _, _, far, mark = study.compare(q[3], val, "pct")
+for _, q in ipairs(study.paper.fig8) do
+  local val, at = maximum(q.diagram, column[q.ctr])
+  local _, _, far, mark = study.compare(q.pct, val, "pct")
   anymark = anymark or far
-  rows[#rows + 1] = {string.format("(%s) ctr = %g", q[1], ctrs[q[2]] / 1e3),
-    string.format("%.2f at %g", q[3], q[4]), string.format("%.2f at %g", val, at), mark}
-  csv[#csv + 1] = {q[1], ctrs[q[2]], q[3], q[4] * 1e6, val, at * 1e6, mark}
+  rows[#rows + 1] = {string.format("(%s) ctr = %g", q.diagram, q.ctr / 1e3),
+    string.format("%.2f at %g", q.pct, q.ktr / 1e6), string.format("%.2f at %g", val, at), mark}
+  csv[#csv + 1] = {q.diagram, q.ctr, q.pct, q.ktr, val, at * 1e6, mark}
 end
 study.table{head = {"diagram", "paper: % at ktr", "railvib: % at ktr", ""}, rows = rows,
   note = anymark and ("ktr in MN/m\n" .. study.legend("PSD values")) or "ktr in MN/m"}

@@ -13,6 +13,5 @@ local o = study.args(arg, "fig11_14", "Figures 11-14 and Table 2: RMS of acceler
 -- here only what differs, the measure and what the paper's text quotes.
 require("railvib.responses").run(o, {
   what = "rms", figures = {11, 12, 13, 14}, table = 2,
-  quoted = {middle = {[180] = 6.9}, bogie1 = {[180] = 2.81}},      -- Figure 13
-  paper_max = {middle = {value = 8.9}, bogie1 = {value = 2.9}},    -- Figure 14
+  quoted = study.paper.fig13, paper_max = study.paper.fig14,
 })

@@ -15,8 +15,5 @@ local o = study.args(arg, "fig15_18", "Figures 15-18 and Table 3: ride comfort i
 -- here only what differs, the measure and what the paper's text quotes.
 require("railvib.responses").run(o, {
   what = "nmv", figures = {15, 16, 17, 18}, table = 3,
-  quoted = {middle = {[160] = 5.6, [180] = 3.3, [200] = 3.1},      -- Figure 17
-            bogie1 = {[160] = 4.2, [180] = 5.3, [200] = 1.95}},
-  paper_max = {middle = {value = 10, note = "approximately"},      -- Figure 18: "almost"
-               bogie1 = {value = 6, note = "approximately"}},
+  quoted = study.paper.fig17, paper_max = study.paper.fig18,
 })

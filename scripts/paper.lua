@@ -36,6 +36,7 @@ local function flush(title, head, note)
   rows = {}
 end
 
+local P = study.paper
 local speed = 200
 local none, rod = vehicle{case = "none"}, {}
 for _, k in ipairs({10, 15, 20}) do rod[k] = vehicle{ktr = k * 1e6} end
@@ -57,14 +58,18 @@ local function peakrow(id, what, v, at, mode, paper)
     worst = {what = mode, paper = paper, f = f, f0 = f0}
   end
 end
-peakrow("peak_bounce", "carbody bounce, middle, no rod", none, "middle", "carbody bounce", 1.17)
-peakrow("peak_bogie_bounce", "bogie bounce, middle, no rod", none, "middle", "bogie bounce", 6.65)
-peakrow("peak_bending", "bending, middle, no rod", none, "middle", "bending", 8)
-peakrow("peak_bogie_pitch", "bogie pitch, middle, ktr 10", rod[10], "middle", "bogie pitch", 9.63)
-peakrow("peak_pitch_none", "carbody pitch, bogie 1, no rod", none, "bogie1", "carbody pitch", 1.46)
-for _, k in ipairs({10, 15, 20}) do
+local peaks = P.fig6_peaks
+peakrow("peak_bounce", "carbody bounce, middle, no rod", none, "middle", "carbody bounce", peaks.bounce)
+peakrow("peak_bogie_bounce", "bogie bounce, middle, no rod", none, "middle", "bogie bounce",
+  peaks.bogie_bounce)
+peakrow("peak_bending", "bending, middle, no rod", none, "middle", "bending", peaks.bending)
+peakrow("peak_bogie_pitch", "bogie pitch, middle, ktr 10", rod[10], "middle", "bogie pitch",
+  peaks.bogie_pitch)
+peakrow("peak_pitch_none", "carbody pitch, bogie 1, no rod", none, "bogie1", "carbody pitch",
+  peaks.pitch_none)
+for i, k in ipairs({10, 15, 20}) do
   peakrow("peak_pitch_ktr" .. k, "carbody pitch, bogie 1, ktr " .. k, rod[k], "bogie1",
-    "carbody pitch", ({[10] = 1.72, [15] = 1.81, [20] = 1.89})[k])
+    "carbody pitch", peaks.pitch[i])
 end
 local note1 = "paper: the frequency the paper names; railvib: railvib's PSD peak (compared,\n"
   .. "marked); f0: railvib's natural frequency of that mode, f0 diff: f0 vs the paper."
@@ -81,41 +86,31 @@ flush("1. PSD peaks at 200 km/h (Figure 6) and natural frequencies f0 [Hz]",
 -- 2. Increases of the PSD at fixed frequencies (Figures 6 and 7).
 local function gc(v, at, f) return study.gc(v, speed, at, f) end
 for i, k in ipairs({10, 15, 20}) do
-  report("psd8_ktr" .. k, "8 Hz, middle, ktr " .. k .. " vs no rod", ({43.34, 115.29, 154.95})[i],
+  report("psd8_ktr" .. k, "8 Hz, middle, ktr " .. k .. " vs no rod", P.fig6_8hz[i],
     study.pct(gc(rod[k], "middle", 8), gc(none, "middle", 8)), "pct")
 end
-report("psd963_ktr20_10", "9.63 Hz, middle, ktr 20 vs 10", 400,
+report("psd963_ktr20_10", "9.63 Hz, middle, ktr 20 vs 10", P.fig6_963,
   study.pct(gc(rod[20], "middle", 9.63), gc(rod[10], "middle", 9.63)), "pct", "paper: about")
-report("psd8_undamped", "8 Hz, middle, no damping, ktr 20", 3.3,
-  study.pct(gc(undamped20, "middle", 8), gc(rod[20], "middle", 8)), "pct")
-report("psd963_undamped", "9.63 Hz, middle, no damping", 11.8,
-  study.pct(gc(undamped20, "middle", 9.63), gc(rod[20], "middle", 9.63)), "pct", "ktr 20")
-report("psd189_undamped", "1.89 Hz, bogie 1, no damping", 4.7,
-  study.pct(gc(undamped20, "bogie1", 1.89), gc(rod[20], "bogie1", 1.89)), "pct", "ktr 20")
+for i, q in ipairs({{"psd8_undamped", "8 Hz, middle, no damping, ktr 20"},      -- P.fig7's order
+                    {"psd963_undamped", "9.63 Hz, middle, no damping", "ktr 20"},
+                    {"psd189_undamped", "1.89 Hz, bogie 1, no damping", "ktr 20"}}) do
+  local p = P.fig7[i]
+  report(q[1], q[2], p.pct, study.pct(gc(undamped20, p.at, p.f), gc(rod[20], p.at, p.f)), "pct", q[3])
+end
 flush("2. Increase of the PSD at 200 km/h (Figures 6 and 7)")
 
 -- 3, 4. Tables 2 and 3: the increase of RMS and NMV due to the rod (damped vs none).
 local points = {"middle", "bogie1"}
-local t = vehicle():sweep{speed = {values = study.paper.speeds},
-  case = {values = {"none", "damped"}}, ktr = {values = study.paper.ktr},
-  at = points, what = {"rms", "nmv"}}
+local tables = study.paper_tables{"rms", "nmv"}
 local values = {}
-for _, tab in ipairs({{"table2", "rms", "RMS"}, {"table3", "nmv", "NMV"}}) do
-  for _, at in ipairs(points) do
-    for j, sp in ipairs(study.paper.speeds) do
-      local base = study.row(t, tab[2], at, {case = "none"})[j]
-      values[#values + 1] = {tab[2], at, sp, "none", 0, base}
-      for i, ktr in ipairs(study.paper.ktr) do
-        local val = study.row(t, tab[2], at, {case = "damped", ktr = ktr})[j]
-        values[#values + 1] = {tab[2], at, sp, "damped", ktr, val}
-        report(string.format("%s_%s_%d_ktr%d", tab[1], at, sp, ktr / 1e6),
-          string.format("%s %s, %d km/h, ktr %d", tab[3], at, sp, ktr / 1e6),
-          study.paper[tab[1]][at][sp][i], study.pct(val, base), "pct")
-      end
-    end
+for n, tab in ipairs({{"table2", "RMS"}, {"table3", "NMV"}}) do
+  for _, e in ipairs(tables[tab[1]]) do
+    if e.i == 1 then values[#values + 1] = {e.what, e.at, e.speed, "none", 0, e.none} end
+    values[#values + 1] = {e.what, e.at, e.speed, "damped", e.ktr, e.damped}
+    report(string.format("%s_%s_%d_ktr%d", tab[1], e.at, e.speed, e.ktr / 1e6),
+      string.format("%s %s, %d km/h, ktr %d", tab[2], e.at, e.speed, e.ktr / 1e6), e.paper, e.ours, "pct")
   end
-  flush(string.format("%s. %s of the paper -- increase of %s due to the rod",
-    tab[1] == "table2" and "3" or "4", tab[1] == "table2" and "Table 2" or "Table 3", tab[3]))
+  flush(string.format("%d. Table %d of the paper -- increase of %s due to the rod", n + 2, n + 1, tab[2]))
 end
 
 -- 5-7. The other numbers of the paper's text (Figures 8-18; not in MODEL.md's list).
@@ -133,28 +128,26 @@ local function undamped_vs(ctr, at, f)
     return study.pct(gc(vehicle{ktr = k, case = "undamped"}, at, f), gc(vehicle{ktr = k, ctr = ctr}, at, f))
   end
 end
-local function pitch_peak(v)
-  return study.peak(v:psd{speed = speed, at = "bogie1", band = {1, 3}, df = 0.005}, "carbody pitch", 1.8).psd
+local function pitch_vs(ctr)
+  return function(k)
+    return study.pct((study.pitch_peak(vehicle{ktr = k, case = "undamped"}, speed)),
+                     (study.pitch_peak(vehicle{ktr = k, ctr = ctr}, speed)))
+  end
 end
-for _, q in ipairs({{"fig08a_25", "(a) 8 Hz, ctr 25", 10.2, 25e3, "middle", 8, 10},
-                    {"fig08a_50", "(a) 8 Hz, ctr 50", 13.2, 50e3, "middle", 8, 11},
-                    {"fig08b_25", "(b) 9.63 Hz, ctr 25", 12, 25e3, "middle", 9.63, 19},
-                    {"fig08b_50", "(b) 9.63 Hz, ctr 50", 21.8, 50e3, "middle", 9.63, 20}}) do
-  local val, where = maximum(undamped_vs(q[4], q[5], q[6]))
-  report(q[1], q[2], q[3], val, "pct", where .. " (paper " .. q[7] .. ")")
-end
-do
-  local val, where = maximum(function(k)
-    return study.pct(pitch_peak(vehicle{ktr = k, case = "undamped"}), pitch_peak(vehicle{ktr = k, ctr = 50e3}))
-  end)
-  report("fig08c_50", "(c) pitch peak, ctr 50", 12.36, val, "pct", where .. " (paper 10)")
+local diagrams = {a = {"8 Hz", 8}, b = {"9.63 Hz", 9.63}, c = {"pitch peak"}}
+for _, q in ipairs(P.fig8) do
+  local d = diagrams[q.diagram]
+  local val, where = maximum(d[2] and undamped_vs(q.ctr, "middle", d[2]) or pitch_vs(q.ctr))
+  report(string.format("fig08%s_%d", q.diagram, q.ctr / 1e3),
+    string.format("(%s) %s, ctr %d", q.diagram, d[1], q.ctr / 1e3), q.pct, val, "pct",
+    string.format("%s (paper %g)", where, q.ktr / 1e6))
 end
 flush("5. Figure 8 -- largest PSD increase without rod damping, 200 km/h\n"
   .. "   (a), (b) middle of the carbody, (c) above bogie 1")
-for _, q in ipairs({{8, 121, 19}, {8, 158, 28.8}, {9.63, 147, 432.8}, {9.63, 190, 422.7}}) do
-  local f, sp = q[1], q[2]
+for _, q in ipairs(P.fig9_10) do
+  local f, sp = q.f, q.speed
   report(string.format("fig%02d_%d", f == 8 and 9 or 10, sp),
-    string.format("Figure %d: %g Hz, %d km/h", f == 8 and 9 or 10, f, sp), q[3],
+    string.format("Figure %d: %g Hz, %d km/h", f == 8 and 9 or 10, f, sp), q.pct,
     study.pct(study.gc(rod[20], sp, "middle", f), study.gc(rod[10], sp, "middle", f)), "pct")
 end
 flush("6. Figures 9 and 10 -- PSD increase from ktr 10 to 20 MN/m, middle")
@@ -167,26 +160,29 @@ local three = vehicle{ktr = 20e6}:sweep{speed = {values = study.paper.speeds},
 local function increase(t, what, at, j)
   return study.pct(study.row(t, what, at, {case = "undamped"})[j], study.row(t, what, at, {case = "damped"})[j])
 end
-report("fig13_middle_180", "Fig. 13: RMS middle, 180 km/h", 6.9, increase(three, "rms", "middle", 2), "pct")
-report("fig13_bogie1_180", "Fig. 13: RMS bogie 1, 180 km/h", 2.81, increase(three, "rms", "bogie1", 2), "pct")
-for j, sp in ipairs(study.paper.speeds) do
-  report("fig17_middle_" .. sp, string.format("Fig. 17: NMV middle, %d km/h", sp), ({5.6, 3.3, 3.1})[j],
-    increase(three, "nmv", "middle", j), "pct")
-end
-for j, sp in ipairs(study.paper.speeds) do
-  report("fig17_bogie1_" .. sp, string.format("Fig. 17: NMV bogie 1, %d km/h", sp), ({4.2, 5.3, 1.95})[j],
-    increase(three, "nmv", "bogie1", j), "pct")
-end
-for _, q in ipairs({{"fig14_middle", "Fig. 14: RMS middle, largest", 8.9, "rms", "middle"},
-                    {"fig14_bogie1", "Fig. 14: RMS bogie 1, largest", 2.9, "rms", "bogie1"},
-                    {"fig18_middle", "Fig. 18: NMV middle, largest", 10, "nmv", "middle"},
-                    {"fig18_bogie1", "Fig. 18: NMV bogie 1, largest", 6, "nmv", "bogie1"}}) do
-  local best, at = -math.huge, nil
-  for j, sp in ipairs(damping.speed) do
-    local inc = increase(damping, q[4], q[5], j)
-    if inc > best then best, at = inc, sp end
+local point = {middle = "middle", bogie1 = "bogie 1"}
+for _, fig in ipairs({{13, "rms"}, {17, "nmv"}}) do
+  for _, at in ipairs(points) do
+    for j, sp in ipairs(P.speeds) do
+      local paper = P["fig" .. fig[1]][at][sp]
+      if paper then
+        report(string.format("fig%d_%s_%d", fig[1], at, sp), string.format("Fig. %d: %s %s, %d km/h",
+          fig[1], fig[2]:upper(), point[at], sp), paper, increase(three, fig[2], at, j), "pct")
+      end
+    end
   end
-  report(q[1], q[2], q[3], best, "pct", string.format("at %d km/h", at))
+end
+for _, fig in ipairs({{14, "rms"}, {18, "nmv"}}) do
+  for _, at in ipairs(points) do
+    local best, where = -math.huge, nil
+    for j, sp in ipairs(damping.speed) do
+      local inc = increase(damping, fig[2], at, j)
+      if inc > best then best, where = inc, sp end
+    end
+    report(string.format("fig%d_%s", fig[1], at), string.format("Fig. %d: %s %s, largest", fig[1],
+      fig[2]:upper(), point[at]), P["fig" .. fig[1]][at].value, best, "pct",
+      string.format("at %d km/h", where))
+  end
 end
 flush("7. Figures 13, 14, 17, 18 -- increase without rod damping, ktr 20 MN/m\n"
   .. "   (Figure 18: the paper says \"almost\" 10 and 6 %)" .. coarse)

@@ -153,21 +153,18 @@ acceleration with the filter Wab (Ha band limit x Hb sensitivity) and gives
 the comfort index NMV = 6 a95 of the weighted acceleration: < 1 very
 comfortable, 1-2 comfortable, 2-4 medium, 4-5 uncomfortable, > 5 very
 uncomfortable.
-    railvib.hab(f)   -- |Hab| and its phase at f Hz]])
+    railvib.hab(f)         -- |Hab| and its phase at f Hz
+    railvib.comfort(nmv)   -- the word for an NMV on that scale]])
 rows = {}
 for _, f in ipairs({0.5, 1, 2, 4, 8, 12, 16, 30}) do
   local mag = railvib.hab(f)
   rows[#rows + 1] = {f, study.f(mag, 3)}
 end
 study.table{head = {"f [Hz]", "|Hab|"}, rows = rows}
-local scale = {{1, "very comfortable"}, {2, "comfortable"}, {4, "medium"}, {5, "uncomfortable"},
-               {math.huge, "very uncomfortable"}}
 rows = {}
 for _, c in ipairs({"none", "damped", "undamped"}) do
   local n = vehicle{case = c}:nmv{speed = 160, at = "middle"}
-  local word
-  for _, sc in ipairs(scale) do if n < sc[1] then word = sc[2] break end end
-  rows[#rows + 1] = {c, study.f(n, 3), word}
+  rows[#rows + 1] = {c, study.f(n, 3), railvib.comfort(n)}
 end
 study.table{head = {"case", "NMV middle, 160 km/h", "comfort"}, rows = rows}
 print()

@@ -11,12 +11,11 @@ use FindBin;
 use lib "$FindBin::Bin/scripts";
 use StudyTest qw(run csv rows_where width_ok near rel_near);
 use Test::More;
-use Encode ();
 
-my $prog = StudyTest::program();
+my $prog = RVTest::program();
 BAIL_OUT("no program at $prog (build it first)") unless -x $prog;
-chdir $StudyTest::ROOT or die;
-my $tmp = StudyTest::tmpdir();
+chdir $RVTest::ROOT or die;
+my $tmp = RVTest::tmpdir();
 my $quick = $ENV{RAILVIB_QUICK} || $ENV{RAILVIB_VALGRIND};
 
 # --------------------------------------------------------------- every script
@@ -27,7 +26,8 @@ for my $s (qw(default fig06_07 fig08 fig09_10 fig11_14 fig15_18 paper tour)) {
     is($r->{status}, 0, "$s.lua runs") or diag($r->{err});
     is($r->{err}, '', "$s.lua: nothing on stderr (no progress bar in a pipe)");
     ok(width_ok($r->{out}, 80), "$s.lua: output lines fit 80 columns");
-    ok(!glob("$tmp/$s/*.tmp*"), "$s.lua: no temporary files left");
+    my @left = glob("$tmp/$s/*.tmp*");
+    is("@left", '', "$s.lua: no temporary files left");
     $out{$s} = $r;
 }
 unless ($quick) {
@@ -68,13 +68,17 @@ for my $case (sort keys %freqs) {
     ok($ok, "default: $case natural frequencies to 1e-3 Hz")
         or diag(join ' ', map { $_->{f_Hz} } @m);
 }
-# Table 2's railvib column is the ratio of the responses above.
+# Table 2's railvib column is the ratio of the responses above (ktr = 10 MN/m).
 my @tab = csv("$tmp/default/default_tables.csv");
 is(scalar @tab, 36, 'default: Tables 2 and 3 have 36 numbers');
 my ($t2) = rows_where(\@tab, table => 'table2', point => 'middle', speed_kmh => 160, ktr => 1e7);
 ok($t2 && near($t2->{paper_pct}, 125.06, 1e-9), 'default: Table 2 paper value 125.06');
-ok($t2 && near($t2->{railvib_pct}, 100 * (0.0942428 / 0.0395360 - 1), 2e-3),
-   'default: Table 2 railvib value = damped/none - 1') or diag($t2 && $t2->{railvib_pct});
+{
+    my ($d) = rows_where(\@resp, case => 'damped', speed_kmh => 160);
+    my ($n) = rows_where(\@resp, case => 'none', speed_kmh => 160);
+    ok($t2 && $d && $n && near($t2->{railvib_pct}, 100 * ($d->{rms_middle} / $n->{rms_middle} - 1), 1e-6),
+       'default: Table 2 railvib value = damped/none - 1') or diag($t2 && $t2->{railvib_pct});
+}
 like($out{default}{out}, qr/Table 3 -- increase of NMV/, 'default: prints Table 3');
 {
     my ($r) = rows_where(\@tab, table => 'table2', point => 'bogie1', speed_kmh => 180, ktr => 1e7);
@@ -385,7 +389,7 @@ SKIP: {
     for my $ext (qw(png svg pdf)) {
         my $r = run([$prog, '-e', "print(plot($objects{family}, {out = '$dir/f.$ext'}))"]);
         is($r->{status}, 0, "plot to .$ext") or diag($r->{err});
-        my $head = StudyTest::slurp("$dir/f.$ext") // '';
+        my $head = RVTest::read_file("$dir/f.$ext") // '';
         if ($ext eq 'png') { is(substr($head, 0, 8), "\x89PNG\r\n\x1a\n", 'the PNG has the PNG signature') }
         elsif ($ext eq 'svg') { like($head, qr/<svg/, 'the SVG is SVG') }
         else { like($head, qr/^%PDF/, 'the PDF is PDF') }
@@ -394,7 +398,7 @@ SKIP: {
     is("@left", '', 'no temporary files left beside the figures');
     my $r = run([$prog, 'scripts/fig08.lua', '--quick', '--plot', "$tmp/fig08plots"]);
     is($r->{status}, 0, 'a script with --plot DIR runs') or diag($r->{err});
-    is(substr(StudyTest::slurp("$tmp/fig08plots/fig08a.png") // '', 0, 8), "\x89PNG\r\n\x1a\n",
+    is(substr(RVTest::read_file("$tmp/fig08plots/fig08a.png") // '', 0, 8), "\x89PNG\r\n\x1a\n",
        'a script with --plot DIR writes PNG figures');
     $r = run([$prog, 'scripts/fig11_14.lua', '--quick', '--svg', '--plot', "$tmp/f1114"]);
     my @want = map { "fig$_.svg" } qw(11a 11b 12a 12b 13a 13b 14);
@@ -403,16 +407,16 @@ SKIP: {
     $r = run([$prog, 'scripts/fig09_10.lua', ($quick ? '--quick' : ()), '--svg', '--plot', "$tmp/f0910"]);
     @want = map { "fig$_.svg" } qw(09a 09a_low 09b 09b_low 10a 10a_low 10b 10b_low);
     is(join(' ', grep { -s "$tmp/f0910/$_" } @want), "@want", "fig09_10 --plot: the panels and the low-speed (a'), (b') ones");
-    my $svg = StudyTest::slurp("$tmp/f0910/fig09a.svg") // '';
+    my $svg = RVTest::read_file("$tmp/f0910/fig09a.svg") // '';
     my %k = map { $_ => 1 } $svg =~ /ktr = (\d+) MN\/m/g;
     is(join(' ', sort { $a <=> $b } keys %k), $quick ? '10 15 20' : '10 11 12 13 14 15 16 17 18 19 20',
        'fig09_10: the file has every stiffness of the grid (the terminal shows 10, 15, 20)');
-    like(StudyTest::slurp("$tmp/f0910/fig10b_low.svg") // '', qr/\(b'\) PSD at 9\.63 Hz.*10-60 km\/h/,
+    like(RVTest::read_file("$tmp/f0910/fig10b_low.svg") // '', qr/\(b'\) PSD at 9\.63 Hz.*10-60 km\/h/,
          "fig09_10: the (b') panel is the low-speed zoom");
     $r = run([$prog, '-e', "plot($objects{data}, {out = '$tmp/no/such/dir/f.png'})"]);
     like($r->{err}, qr/plot: cannot write \S+f\.png: No such file or directory/, 'an unwritable file is named');
     $r = run([$prog, '-e', "plot($objects{sweep}, {out = '$dir/s.svg', what = 'nmv'})"]);
-    like(StudyTest::slurp("$dir/s.svg") // '', qr/velocity \[km\/h\]/, 'a sweep figure labels velocity [km/h]');
+    like(RVTest::read_file("$dir/s.svg") // '', qr/velocity \[km\/h\]/, 'a sweep figure labels velocity [km/h]');
 }
 {
     my $r = run([$prog, '-e', "plot({x = {1, 2}, y = {1, 2}}, {out = '$tmp/x.jpg'})"]);
@@ -465,21 +469,15 @@ SKIP: {
 # --------------------------------------------------------------- on a terminal (tmux)
 
 SKIP: {
-    skip 'tmux is not installed', 15 unless StudyTest::have_tmux();
-    require "$FindBin::Bin/repl/RVTest.pm";
+    skip 'tmux is not installed', 15 unless RVTest::have_tmux();
     my $env = RVTest::clean_env("$tmp/tty");
-    my $t = RVTest->new_tmux;
-    # the screen as characters, polled until it matches
+    my $t = RVTest->new_tmux(utf8 => 1);       # the screen as characters
+    # ok() once the screen matches; the screen
     my $see = sub {
         my ($re, $name) = @_;
-        my ($scr, $limit) = ('', time + $StudyTest::TIMEOUT);
-        while (time < $limit) {
-            $scr = Encode::decode('UTF-8', $t->screen, Encode::FB_QUIET);
-            last if $scr =~ $re;
-            select(undef, undef, undef, 0.03);
-        }
-        ok($scr =~ $re, $name) or diag("screen was:\n$scr");
-        return $scr;
+        my $scr = $t->wait_for($re, $StudyTest::TIMEOUT);
+        ok(defined $scr, $name) or diag("screen was:\n$t->{last}");
+        return $scr // $t->{last};
     };
     $t->start($env);
     $see->(qr/^>/m, 'the REPL starts');
@@ -499,26 +497,18 @@ SKIP: {
            . 'repeat until os.clock() - c > 0.03 s.progress(i, 40, "busy") end print("fin" .. "ished")');
     $see->(qr/busy \[█+/, 'a loop over 0.5 s shows a progress bar on a terminal');
     $see->(qr/^finished$/m, 'the loop ends');
-    # on a narrow terminal both progress bars fit in width - 1 (no wrap, no junk)
-    my $raw = sub {     # the screen as shown, wrapped lines not joined
-        open my $p, '-|', 'tmux', '-L', $t->{sock}, 'capture-pane', '-p', '-t', $t->{target} or return '';
-        local $/;
-        my $s = <$p> // '';
-        return Encode::decode('UTF-8', $s, Encode::FB_QUIET);
-    };
+    # on a narrow terminal both progress bars fit in width - 1 (no wrap, no junk):
+    # the screen as shown (wrapped lines not joined) polled for a line matching $re
     my $bar = sub {
         my ($re, $name) = @_;
-        my ($seen, $limit) = (undef, time + $StudyTest::TIMEOUT);
-        while (!$seen && time < $limit) {
-            ($seen) = grep { /$re/ } split /\n/, $raw->();
-            select(undef, undef, undef, 0.02) unless $seen;
-        }
-        ok($seen && length($seen) <= 39, $name) or diag($raw->());
+        my $scr = $t->wait_for($re, $StudyTest::TIMEOUT, visible => 1) // $t->{last};
+        my ($seen) = grep { /$re/ } split /\n/, $scr;
+        ok($seen && length($seen) <= 39, $name) or diag($scr);
     };
     $t->tmux('resize-window', '-t', $t->{target}, '-x', 40, '-y', 30);
     $t->line('io.write("\\27[H\\27[2J") s.progress(1, 1) for i = 1, 40 do local c = os.clock() '
            . 'repeat until os.clock() - c > 0.03 s.progress(i, 40, "busy") end print("fin" .. "ished2")');
-    $bar->(qr/^busy \[[█·]+\] +\d+%$/, 'study.progress at 40 columns: the whole bar on one line of at most 39');
+    $bar->(qr/^busy \[[█·]+\] +\d+%$/m, 'study.progress at 40 columns: the whole bar on one line of at most 39');
     $see->(qr/^finished2$/m, 'the loop ends');
     # a sweep of a few seconds here (the bar comes after 0.5 s and goes at the
     # end), so that a faster machine still shows it; the sanitizer build is
@@ -526,18 +516,13 @@ SKIP: {
     my $step = ($ENV{RAILVIB_BUILD} // '') =~ /san/ ? 0.05 : 0.02;
     $t->line('io.write("\\27[H\\27[2J") vehicle():sweep{speed = {10, 200, ' . $step . '}, ktr = {1e6, 40e6, 1e6}, '
            . 'at = {"middle", "bogie1"}} print("swept" .. "ok")');
-    $bar->(qr/^sweep \[[█·]+\] +\d+%$/, 'the sweep\'s bar at 40 columns: one line of at most 39, like study.progress');
+    $bar->(qr/^sweep \[[█·]+\] +\d+%$/m, 'the sweep\'s bar at 40 columns: one line of at most 39, like study.progress');
     $see->(qr/^sweptok$/m, 'the long sweep ends');
     # at 80x24 a plot sized from the terminal keeps its title on the screen
     $t->tmux('resize-window', '-t', $t->{target}, '-x', 80, '-y', 24);
     $t->line('io.write("\\27[H\\27[2J") plot(vehicle():psd{speed = 200})');
     {
-        my ($scr, $limit) = ('', time + $StudyTest::TIMEOUT);
-        while (time < $limit) {
-            $scr = $raw->();
-            last if $scr =~ /^▼ peaks.*\n>/m;
-            select(undef, undef, undef, 0.03);
-        }
+        my $scr = $t->wait_for(qr/^▼ peaks.*\n>/m, $StudyTest::TIMEOUT, visible => 1) // $t->{last};
         like($scr, qr/\APSD of carbody acceleration, 200 km\/h.*\n▼ peaks \[Hz\].*\n>\s*\z/s,
              'a plot at 80x24: the title stays at the top, the prompt comes at the bottom');
     }

@@ -70,7 +70,6 @@ static double gc(double w, void *ud) {
   return g;
 }
 
-/* An independent route: GSL's adaptive Gauss-Kronrod on Gc itself. */
 /* An independent route: GSL's adaptive Gauss-Kronrod on Gc itself, for the
 ** reference vehicle and for sets far from it (light damping, a stiff rod,
 ** another geometry, bands not starting at 0). */

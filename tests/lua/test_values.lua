@@ -57,7 +57,7 @@ end
 
 -- the same points by position
 T.close(v:rms{speed = 200, at = 13.2}, v:rms{speed = 200, at = "middle"}, 1e-12, "at = lc/2 is middle")
-T.close(v:nmv{speed = 200, at = 9.5 - 9.5 + 13.2 - 9.5}, v:nmv{speed = 200, at = "bogie1"}, 1e-12,
+T.close(v:nmv{speed = 200, at = 3.7}, v:nmv{speed = 200, at = "bogie1"}, 1e-12,
         "at = lc/2 - ac is bogie1")
 T.close(v:rms{speed = 200, at = "bogie2"}, v:rms{speed = 200, at = 13.2 + 9.5}, 1e-12,
         "at = lc/2 + ac is bogie2")

@@ -1,11 +1,13 @@
 # RVTest.pm -- helpers for the host's tests (tests/cli.t, tests/repl.t,
-# tests/man.t): where the program is, running it with captured output,
-# and a private tmux server to drive the REPL through a real terminal.
+# tests/man.t, and tests/scripts.t through tests/scripts/StudyTest.pm):
+# where the program is, running it with captured output, and a private
+# tmux server to drive the REPL through a real terminal.
 package RVTest;
 
 use strict;
 use warnings;
 use Cwd qw(abs_path);
+use Encode ();
 use File::Basename qw(dirname);
 use File::Path qw(make_path);
 use File::Temp qw(tempdir);
@@ -99,10 +101,11 @@ sub run {
 
 # The server goes when the test ends, even when it is killed: a signal
 # becomes an exit (so END blocks run), and a small guard process removes
-# the server if the test dies without them.
+# the server if the test dies without them.  new_tmux(utf8 => 1): the
+# screen comes back decoded from UTF-8 (characters, not bytes).
 sub new_tmux {
-    my ($class) = @_;
-    my $self = bless { sock => "railvib-test-$$", n => 0 }, $class;
+    my ($class, %o) = @_;
+    my $self = bless { sock => "railvib-test-$$", n => 0, utf8 => $o{utf8} }, $class;
     $SIG{$_} = sub { exit 1 } for qw(INT TERM HUP);
     my $parent = $$;
     my $guard = fork;
@@ -186,24 +189,29 @@ sub press { my ($self, @k) = @_; $self->tmux('send-keys', '-t', $self->{target},
 # Type a line and press Enter.
 sub line { my ($self, $text) = @_; $self->type($text); $self->press("Enter") }
 
+# The screen: 200 lines of history and the pane, wrapped lines joined;
+# screen(visible => 1): only the pane, its lines as the terminal shows
+# them (a line too wide for it wraps).
 sub screen {
-    my ($self) = @_;
-    open my $p, '-|', 'tmux', '-L', $self->{sock}, 'capture-pane', '-p', '-J',
-        '-S', '-200', '-t', $self->{target} or return '';
+    my ($self, %o) = @_;
+    open my $p, '-|', 'tmux', '-L', $self->{sock}, 'capture-pane', '-p',
+        ($o{visible} ? () : ('-J', '-S', '-200')), '-t', $self->{target} or return '';
     local $/;
     my $s = <$p> // '';
     close $p;
+    $s = Encode::decode('UTF-8', $s, Encode::FB_QUIET) if $self->{utf8};
     $s =~ s/ +$//mg;       # blanks at line ends (readline redraws; "> " is ">")
     return $s;
 }
 
 # Poll the screen until it matches $re; the screen, or undef on timeout
 # (the last screen is then kept in $self->{last} for diagnostics).
+# %o goes to screen().
 sub wait_for {
-    my ($self, $re, $timeout) = @_;
+    my ($self, $re, $timeout, %o) = @_;
     my $limit = time + ($timeout // $TIMEOUT);
     for (;;) {
-        my $s = $self->screen;
+        my $s = $self->screen(%o);
         return $s if $s =~ $re;
         if (time > $limit) { $self->{last} = $s; return undef }
         sleep 0.03;

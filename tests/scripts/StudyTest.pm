@@ -1,40 +1,22 @@
-# StudyTest.pm -- helpers for tests/scripts.t: the program, running it with
-# captured output (and optionally a Ctrl-C to its process group), CSV files
+# StudyTest.pm -- helpers for tests/scripts.t beyond tests/repl/RVTest.pm
+# (the program, temporary folders, files, tmux): running the program with
+# decoded output (and optionally a Ctrl-C to its process group), CSV files
 # as rows of hashes, display widths, numeric comparisons.
 package StudyTest;
 
 use strict;
 use warnings;
-use Cwd qw(abs_path);
 use File::Basename qw(dirname);
-use File::Temp qw(tempdir);
+use lib dirname(__FILE__) . '/../repl';
+use RVTest ();
 use Encode qw(decode);
 use POSIX qw(setpgid _exit);
 use Time::HiRes qw(sleep time);
 use Exporter qw(import);
 
 our @EXPORT_OK = qw(run csv rows_where width_ok near rel_near);
-our $ROOT = abs_path(dirname(__FILE__) . '/../..');
+# the studies take longer than the REPL's answers (RVTest::TIMEOUT)
 our $TIMEOUT = $ENV{RAILVIB_VALGRIND} ? 900 : ($ENV{RAILVIB_BUILD} // '') =~ /san/ ? 180 : 60;
-
-sub program {
-    my $build = $ENV{RAILVIB_BUILD} // 'build';
-    $build = "$ROOT/$build" unless $build =~ m{^/};
-    return "$build/railvib";
-}
-
-sub have_tmux { return system('sh', '-c', 'command -v tmux >/dev/null 2>&1') == 0 }
-
-sub tmpdir { return tempdir('railvib-scripts-XXXXXX', TMPDIR => 1, CLEANUP => 1) }
-
-sub slurp {
-    my ($path) = @_;
-    open my $f, '<:raw', $path or return undef;
-    local $/;
-    my $s = <$f>;
-    close $f;
-    return $s;
-}
 
 # run([argv...], NAME => value, ...): environment changes (undef deletes),
 # _interrupt_after => seconds sends SIGINT to the program's process group
@@ -44,10 +26,8 @@ sub run {
     my ($argv, %opt) = @_;
     my $intr = delete $opt{_interrupt_after};
     my $when = delete $opt{_interrupt_when};
-    my @cmd = @$argv;
-    unshift @cmd, 'valgrind', '--error-exitcode=99', '--leak-check=full',
-        '--errors-for-leak-kinds=definite,indirect', '-q' if $ENV{RAILVIB_VALGRIND};
-    my $dir = tmpdir();
+    my @cmd = (RVTest::valgrind(), @$argv);
+    my $dir = RVTest::tmpdir();
     my $pid = fork // die "fork: $!";
     if ($pid == 0) {
         setpgid(0, 0);
@@ -69,7 +49,7 @@ sub run {
         my $w = waitpid($pid, POSIX::WNOHANG());
         if ($w == $pid) { $status = $?; last }
         if ($intr && !$sent && time - $start > $intr
-            && (!$when || (decode('UTF-8', slurp("$dir/out") // '', Encode::FB_QUIET) =~ $when))) {
+            && (!$when || (decode('UTF-8', RVTest::read_file("$dir/out") // '', Encode::FB_QUIET) =~ $when))) {
             kill 'INT', -$pid;
             $sent = 1;
         }
@@ -81,8 +61,8 @@ sub run {
         }
         sleep 0.02;
     }
-    my $out = decode('UTF-8', slurp("$dir/out") // '');
-    my $err = decode('UTF-8', slurp("$dir/err") // '');
+    my $out = decode('UTF-8', RVTest::read_file("$dir/out") // '');
+    my $err = decode('UTF-8', RVTest::read_file("$dir/err") // '');
     $err = "(timed out after $TIMEOUT s)\n$err" if $status == -1;
     return {status => $status == -1 ? -1 : ($status & 127 ? 128 + ($status & 127) : $status >> 8),
             out => $out, err => $err};
@@ -91,7 +71,7 @@ sub run {
 # A CSV file (simple quoting) as a list of {column => value}.
 sub csv {
     my ($path) = @_;
-    my $text = decode('UTF-8', slurp($path) // '');
+    my $text = decode('UTF-8', RVTest::read_file($path) // '');
     my @lines = split /\n/, $text;
     my $split = sub {
         my ($l) = @_;

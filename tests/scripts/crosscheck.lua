@@ -1,7 +1,7 @@
 -- tests/scripts/crosscheck.lua -- the PSD from tests/scripts/model.lua (a plain Lua
 -- restatement of MODEL.md sections 2-7) against the core's s:at(f): the studies
 -- rest on the same physics as their own small check.  Prints the worst relative
--- difference.   railvib tests/scripts/crosscheck.lua
+-- difference (nan when either side gives no number).   railvib tests/scripts/crosscheck.lua
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local model = require("model")
 local worst, where = 0, ""
@@ -15,7 +15,8 @@ for _, case in ipairs({"none", "damped", "undamped"}) do
         for _, f in ipairs({0.7, 1.2, 1.9, 6.7, 8, 9.63, 15}) do
           local a, b = s:at(f), model.gc(mats, speed, at[2], f)
           local d = math.abs(a - b) / math.max(math.abs(b), 1e-300)
-          if d > worst then
+          -- not (d <= worst): a NaN counts as the worst, and once found stays it
+          if worst == worst and not (d <= worst) then
             worst, where = d, string.format("%s ktr %g, %g km/h, %s, %g Hz", case, ktr, speed, at[1], f)
           end
         end

@@ -1,7 +1,6 @@
 -- tests/scripts/model.lua -- a small pure-Lua restatement of MODEL.md sections 2-7
 -- (the PSD Gc only), independent of the core: tests/scripts/crosscheck.lua holds
--- the core to it, and it runs under the plain lua5.4 too (realistic spectra for
--- trying plot.lua without the program).  Not used by railvib itself.
+-- the core to it.  Not used by railvib itself.
 local M = {}
 
 local function params(o)
@@ -116,31 +115,6 @@ function M.gc(mats, speed, x, f)
   local A, Oc, Or = 2.119e-7, 0.8246, 0.0206
   local G = A * Oc ^ 2 * V ^ 3 / ((w * w + V * V * Oc * Oc) * (w * w + V * V * Or * Or))
   return G * (hr * hr + hi * hi)
-end
-
--- A spectrum-like table: #s, s.f, s.psd, s:peaks(), s.speed, s.at, s.label.
-function M.psd(o, speed, at, fmax, df)
-  local mats = M.matrices(o)
-  local p = mats.p
-  local x = at == "middle" and p.lc / 2 or at == "bogie1" and p.lc / 2 - p.ac or at
-  local f, psd = {}, {}
-  df = df or 0.02
-  for i = 0, math.floor((fmax or 50) / df + 0.5) do
-    f[#f + 1] = i * df
-    psd[#psd + 1] = i == 0 and 0 or M.gc(mats, speed, x, i * df)
-  end
-  local s = {f = f, psd = psd, speed = speed, at = at, x = x, case = p.case,
-             label = p.case == "none" and "none" or string.format("%s, ktr=%g MN/m", p.case, p.ktr / 1e6)}
-  function s:peaks()
-    local out = {}
-    for i = 2, #psd - 1 do
-      if psd[i] > psd[i - 1] and psd[i] >= psd[i + 1] then
-        out[#out + 1] = {f = f[i], psd = psd[i], mode = "mode?"}
-      end
-    end
-    return out
-  end
-  return setmetatable(s, {__len = function() return #f end})
 end
 
 return M
