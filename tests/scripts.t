@@ -78,6 +78,10 @@ ok($t2 && near($t2->{paper_pct}, 125.06, 1e-9), 'default: Table 2 paper value 12
     my ($n) = rows_where(\@resp, case => 'none', speed_kmh => 160);
     ok($t2 && $d && $n && near($t2->{railvib_pct}, 100 * ($d->{rms_middle} / $n->{rms_middle} - 1), 1e-6),
        'default: Table 2 railvib value = damped/none - 1') or diag($t2 && $t2->{railvib_pct});
+    # not a MODEL.md vector: railvib's own value, pinned so that the ratio
+    # above rests on two fixed numbers (damped/160 is one of @vectors)
+    ok($n && rel_near($n->{rms_middle}, 0.0395360, 1e-5), 'default: none 160 km/h rms_middle = 0.0395360')
+        or diag($n && $n->{rms_middle});
 }
 like($out{default}{out}, qr/Table 3 -- increase of NMV/, 'default: prints Table 3');
 {

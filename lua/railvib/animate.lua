@@ -111,7 +111,8 @@ function M.animate(v, k, opts)
   -- the points of the beam and the bogie pivots, with the bending shape there
   local function point(x) return {x = x, arm = lc / 2 - x, X = core.shape(v, x)} end
   local geo = {lc = lc, ab = ab, beam = {}, pivots = {point(lc / 2 - ac), point(lc / 2 + ac)}}
-  for i = 0, NBEAM do geo.beam[i + 1] = point(lc * i / NBEAM) end
+  -- the last point is lc itself: lc * NBEAM / NBEAM can round above it
+  for i = 0, NBEAM do geo.beam[i + 1] = point(i == NBEAM and lc or lc * i / NBEAM) end
   -- scale: the largest displacement of any drawn point over a cycle is 1
   local big = 0
   for _, b in ipairs(geo.beam) do

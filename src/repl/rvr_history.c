@@ -108,7 +108,7 @@ static int open_locked(int flags) {
 ** with mkstemp, replaces the old by rename, so a failure leaves the old
 ** one whole; the lock on the old one is kept until then. */
 static void trim(void) {
-  int lock = open_locked(O_RDONLY);
+  int lock = open_locked(O_RDWR);       /* NFS grants LOCK_EX only to writers */
   if (lock < 0) { complain("cannot open"); return; }
   size_t len;
   char *buf = slurp(lock, &len);

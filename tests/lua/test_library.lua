@@ -164,3 +164,12 @@ do
   T.ok(H.text("EI"):find("\nderived, settable (allowed: > 0)\n", 1, true), "help 'EI' too")
   T.ok(railvib.paramdoc("markdown"):find("| derived, read-only |", 1, true), "paramdoc too")
 end
+
+-- animate's last beam point is lc itself: lc * n / n may round above lc,
+-- where railvib.shape refuses it (lc = 25.6001 does)
+do
+  local ok, err = pcall(function()
+    vehicle{lc = 25.6001}:animate(1, {frames = 1, print = false})
+  end)
+  T.ok(ok, "animate with lc = 25.6001 (the beam ends exactly at lc)", tostring(err))
+end
