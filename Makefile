@@ -109,7 +109,8 @@ LUAMOD   = $(BUILD)/railvib.so
 PUBLIC_H := src/core/railvib.h $(addprefix src/core/,$(shell sed -n \
               's/^\#include "\(rv_[a-z_]*\.h\)".*/\1/p' src/core/railvib.h))
 PUBLIC_COPY := $(PUBLIC_H:src/core/%=$(BUILD)/include/%)
-LUA_FILES    = $(wildcard lua/railvib/*.lua lua/railvib/plot/*.lua lua/railvib/vehicles/*.lua)
+LUA_FILES    = $(wildcard lua/railvib/*.lua lua/railvib/plot/*.lua lua/railvib/vehicles/*.lua \
+                         lua/railvib/vehicles/*.csv)
 SCRIPT_FILES = $(wildcard scripts/*.lua)
 
 .PHONY: all lib luamod install-luamod run test check check-san check-valgrind bench \
@@ -189,7 +190,7 @@ install-luamod: $(LUAMOD)
 	install -m 755 $(LUAMOD) $(DESTDIR)$(LUA_CMOD)/railvib.so
 	install -m 644 lua/railvib/*.lua $(DESTDIR)$(LUA_LMOD)/railvib/
 	install -m 644 lua/railvib/plot/*.lua $(DESTDIR)$(LUA_LMOD)/railvib/plot/
-	install -m 644 lua/railvib/vehicles/*.lua $(DESTDIR)$(LUA_LMOD)/railvib/vehicles/
+	install -m 644 lua/railvib/vehicles/*.lua lua/railvib/vehicles/*.csv $(DESTDIR)$(LUA_LMOD)/railvib/vehicles/
 
 $(BENCHBIN): $(BUILD)/tests/bench/bench.o $(CORELIB)
 	$(say) LINK $@
@@ -243,7 +244,7 @@ VALGRIND_T   = tests/core.t tests/host.t tests/lua.t
 VALGRIND_LUA = $(call lua_t,csv csv_header vehfile tracks fuzz files fft spectrum \
                  welch_spectrum sweep threads cache interrupt simruns grids ranges vehicle \
                  timedomain sigcomfort design bending records track_sources standards \
-                 bogies bush equipment recording)
+                 bogies bush equipment recording fefile)
 # Every test file runs under a timeout (seconds; a hang fails with its name;
 # tests/lua.t gives each Lua file its own limit).
 TEST_TIMEOUT   = 900
@@ -297,7 +298,7 @@ install: $(PROGRAM) lib
 	install -m 755 $(PROGRAM) $(DESTDIR)$(BINDIR)/railvib
 	install -m 644 lua/railvib/*.lua $(DESTDIR)$(DATADIR)/lua/railvib/
 	install -m 644 lua/railvib/plot/*.lua $(DESTDIR)$(DATADIR)/lua/railvib/plot/
-	install -m 644 lua/railvib/vehicles/*.lua $(DESTDIR)$(DATADIR)/lua/railvib/vehicles/
+	install -m 644 lua/railvib/vehicles/*.lua lua/railvib/vehicles/*.csv $(DESTDIR)$(DATADIR)/lua/railvib/vehicles/
 	install -m 644 scripts/*.lua $(DESTDIR)$(DATADIR)/scripts/
 	install -m 644 man/railvib.1 $(DESTDIR)$(MANDIR)/railvib.1
 	install -m 644 man/railvib-model.7 $(DESTDIR)$(MAN7DIR)/railvib-model.7
@@ -332,10 +333,12 @@ lint: deps
 	mandoc -Tlint -W warning man/railvib.1 man/railvib-model.7 man/railvib.3
 	luacheck -q lua scripts tests
 
-# Regenerate the parameter and track tables of the man page and the README from the
+# Regenerate the parameter and track tables of the man page and the README, and
+# the sample carbody file (lua/railvib/vehicles/beam_bending.csv), from the
 # program (tests/man.t and tests/docs.t check that they agree); a file whose
 # markers are missing is refused and left as it was.
 docs: $(PROGRAM)
+	man/update-carbody $(PROGRAM)
 	man/update-params $(PROGRAM)
 	man/update-params $(PROGRAM) README.md markdown '<!-- params:begin -->' '<!-- params:end -->'
 	man/update-params $(PROGRAM) man/railvib.1 man '.\" BEGIN TRACKS' '.\" END TRACKS' --tracks-doc

@@ -42,6 +42,8 @@ RAILVIB_LUADIR="$PWD/lua" "$prog" -E -e "$nmvcode" >"$tmp/nmv.want"
 RAILVIB_LUADIR="$PWD/lua" "$prog" -E -e "$modescode" >"$tmp/modes.want"
 band=$(RAILVIB_LUADIR="$PWD/lua" "$prog" -E -e 'local l = require("railvib.core").limits; print(l.fmin, l.fmax)')
 cat "$tmp/modes.want" "$tmp/nmv.want" >"$tmp/c.want"
+fecode='local rv = require "railvib"; print(rv.vehicle{carbody = rv.vehicle.beam_bending}:nmv{speed = 200})'
+RAILVIB_LUADIR="$PWD/lua" "$prog" -E -e "$fecode" >"$tmp/fe.want"
 
 P="$tmp/prefix"
 ok "make install PREFIX=$P" make -s --no-print-directory BUILD="$B" PREFIX="$P" install
@@ -125,6 +127,11 @@ t_noglobal() {
 }
 ok 'lua5.4: require "railvib" writes no global; railvib.globals() the four' t_noglobal
 ok 'lua5.4: the globals, the modes and help() as the program' t_modes
+t_carbody() {
+  [ -f "$P/share/railvib/lua/railvib/vehicles/beam_bending.csv" ] &&
+    stock $run lua5.4 -e "$fecode" >"$tmp/lua.fe" && same "$tmp/fe.want" "$tmp/lua.fe"
+}
+ok 'lua5.4: the installed carbody template (vehicle.beam_bending) as the program' t_carbody
 ok 'lua5.4: an installed study prints what the program prints' t_study
 ok "lua5.4: a Ctrl-C between the binding's calls is interrupted!" t_ctrlc
 

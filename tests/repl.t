@@ -62,6 +62,11 @@ $t->line('vehicle():rms{speed = 200, track = function(O) if O > 1 then error("no
 see(qr/rms: track: the function failed at Omega = 1\.\d+ rad\/m: stdin:1: no data/, 'a failing track function: its Omega and message');
 $t->line('print(6*9)');
 see(qr/^54\n>$/m, 'and the REPL goes on');
+# a carbody file that is not one: the message names it, the REPL goes on
+$t->line('w = vehicle{carbody = "/dev/null"}; print(6*7)');
+see(qr/^stdin:1: vehicle: carbody file '\/dev\/null': it is not a regular file .*\n>$/m, 'a bad carbody file: its message');
+$t->line('print(w, 6*8)');
+see(qr/^nil\s+48\n>$/m, 'and the REPL goes on, nothing made');
 
 # ---- completion ---------------------------------------------------------
 my $m = sync();

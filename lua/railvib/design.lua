@@ -253,17 +253,21 @@ Example:
   {"vehiclefile", ([[vehicles as files: v:save(path), vehicle.load(path)
 v:save(path)          writes the case and every stored parameter as Lua text,
                       one `name = value` a line with its meaning, symbol and
-                      unit; values read back exactly.  Written whole or not at
-                      all (help "files").
+                      unit, and a finite-element carbody's modes as carbody =
+                      {modes = {...}}; values read back exactly.  Written
+                      whole or not at all (help "files").
 vehicle.load(path)    the vehicle of such a file (or one written by hand: any
                       of the settable parameters and case, in any order;
-                      absent ones are the paper's).  The file is data: it
+                      absent ones are the paper's; numbers, but case, and
+                      carbody: its modes, or a carbody file's name, found
+                      beside this file: help "carbody").  The file is data: it
                       runs with only math to read (its own), no string
                       methods, and within limits (refused past one):
                       %s.
                       An unknown name, a bad value or an error names the
                       file, the line and the parameter.
 vehicle.reference     the file of the paper's vehicle (lua/railvib/vehicles/).
+vehicle.beam_bending  its beam's first bending mode as a carbody file.
 
 Example:
   v = vehicle{ktr = 20e6, case = "undamped"}

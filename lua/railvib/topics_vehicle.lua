@@ -16,6 +16,7 @@ vehicle{mb = {3200, 3650}}  a value per bogie {front, rear}: help "bogies"
 vehicle{equipment = {{x = 8, m = 2500, k = 3e6, c = 2e4}}}  help "equipment"
 vehicle{kbush = 2e7}  the rod in a bush of that stiffness, in series: help "kbush"
 vehicle{carbody = {modes = {...}}}  modes from a finite-element model: help "carbody"
+vehicle{carbody = "body.csv"}       the same from an FE program's CSV file
 
 A vehicle is an object: read and set parameters as fields, validated at once.
   v.ktr, v.EI, v.mmc      read (derived ones too)
@@ -72,25 +73,47 @@ Example:
   v:modes()[5].name       --> equipment 1 bounce
   o = v:optimize{vary = {eq1_k = {3e6, 12e6}, eq1_c = {5e3, 1e5}}, speed = 200}]])
 
-help.add("carbody", "a carbody's flexible modes from a finite-element model" .. "\n" .. [[
+help.add("carbody", "a carbody's flexible modes from a finite-element model" .. "\n" .. ([[
 vehicle{carbody = {modes = {{f = Hz, zeta =, mass = kg, shape = {x = {...}, X = {...}}}, ...}}}
-Up to 4 modes replace the beam's (fc, cmc and bending are then not used):
+vehicle{carbody = "body.csv"}       the same from a carbody file (below)
+Up to %d modes replace the beam's (fc, cmc and bending are then not used):
 each its frequency, damping ratio, modal mass (for the shape's scale) and
-shape sampled at x from 0 to lc (4 to 64 samples, ascending).  X and X'
+shape sampled at x from 0 to lc (4 to %d samples, ascending).  X and X'
 between the samples come from a natural cubic spline (zero curvature at the
 free ends).  v.carbody gives them back; carbody = {} is the beam again.  Such
-a vehicle prints exactly (print(v)) but v:save refuses it: its shapes are not
-parameters (railvib-model(7), GENERAL VEHICLE).  Below, the beam's own first
-mode so: 7e-7 from the beam's NMV (the spline's slope at the pivots).
+a vehicle prints exactly (print(v)), and v:save writes its modes into the
+vehicle file as carbody = {modes = {...}}, exact (help "vehiclefile")
+(railvib-model(7), GENERAL VEHICLE).
+
+A carbody file is what an FE program exports: text, cells separated by ',',
+a column a mode after the first, the rows labelled in it, in this order:
+  f,8.9,22.1           each mode's frequency, Hz
+  zeta,0.02,0.015      its damping ratio
+  mass,17000,35000     its modal mass, kg
+  x,bending,second     the modes' names (any text; not kept)
+  0,1,1                then the samples: x in m from 0 to lc, ascending,
+  ...                  and each mode's X(x) there
+Lines starting with # are comments; numbers are decimal (no hexadecimal,
+nan or inf).  It is read once and checked against lc: the vehicle keeps the
+modes, not the path (one a vehicle file names is found beside that file).  A
+file is refused past %d MiB, a line past %d bytes, with a control byte, and
+a device or pipe (railvib.limits.fefile_bytes, fefile_line, fe_modes,
+fe_samples); errors name the file, the line, the column and mode.  vehicle.beam_bending is a template: the beam's own first
+mode sampled at 64 points, 7e-7 from the beam's NMV (the spline's slope at
+the pivots).
 
 Example:
   ref = vehicle()
+  v = vehicle{carbody = vehicle.beam_bending}
+  v.carbody.modes[1].f    --> 8
+  v:nmv{speed = 200}      --> 0.667067
+  ref:nmv{speed = 200}    --> 0.667068
   x, X = {}, {}
   for i = 0, 63 do x[i + 1] = 26.4 * i / 63; X[i + 1] = railvib.shape(ref, x[i + 1]) end
-  v = vehicle{carbody = {modes = {{f = 8, zeta = ref.zeta_c, mass = ref.mmc,
+  w = vehicle{carbody = {modes = {{f = 8, zeta = ref.zeta_c, mass = ref.mmc,
                                    shape = {x = x, X = X}}}}}
-  v:nmv{speed = 200}      --> 0.667067
-  ref:nmv{speed = 200}    --> 0.667068]])
+  w:nmv{speed = 200}      --> 0.667067]]):format(limits.fe_modes, limits.fe_samples,
+  limits.fefile_bytes >> 20, limits.fefile_line))
 
 help.add("params", "the parameter table of a vehicle" .. "\n" .. [[
 v:params()  ->  a list of {name, symbol, value, unit, meaning, kind, derived,

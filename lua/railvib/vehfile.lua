@@ -6,7 +6,8 @@ vehicle.load(path) reads back exactly.
 
   M.install(rv)   makes rv.vehicle callable with fields (vehicle(),
                   vehicle{...} as before; vehicle.load(path);
-                  vehicle.reference, the paper's vehicle's file) and adds
+                  vehicle.reference, the paper's vehicle's file;
+                  vehicle.beam_bending, its beam's mode as a carbody file) and adds
                   v:save to the vehicle methods
   M.text(v)       the file's text
   M.limits        {bytes, memory, steps, seconds}: a file's limits
@@ -57,12 +58,32 @@ local function quotecases()
   return concat(out, ", ")
 end
 
+-- A list of numbers, exact, NUMS a line after the first's indent.
+local NUMS = 6
+local function numlist(xs, indent)
+  local out = {}
+  for i, x in ipairs(xs) do
+    out[#out + 1] = exact(x) .. (i < #xs and "," or "")
+    if i % NUMS == 0 and i < #xs then out[#out + 1] = "\n" .. indent end
+  end
+  return "{" .. concat(out, " "):gsub(" \n", "\n") .. "}"
+end
+
+-- carbody = {modes = {...}}: a finite-element carbody's modes, exact.
+local function carbody_text(c)
+  local out = {"carbody = {modes = {   -- flexible modes from a finite-element model (help \"carbody\")"}
+  for _, m in ipairs(c.modes) do
+    out[#out + 1] = fmt("  {f = %s, zeta = %s, mass = %s, shape = {", exact(m.f), exact(m.zeta),
+                        exact(m.mass))
+    out[#out + 1] = "    x = " .. numlist(m.shape.x, "        ") .. ","
+    out[#out + 1] = "    X = " .. numlist(m.shape.X, "        ") .. "}},"
+  end
+  out[#out + 1] = "}}"
+  return concat(out, "\n")
+end
+
 function M.text(v)
   local p = core.vehicle_methods.params(v)      -- a vehicle, or its own error
-  if p.carbody then                              -- its shapes are no parameters
-    raise("save: a carbody from finite-element modes cannot be written as a vehicle file (its "
-          .. "shapes are lists, not parameters); keep the script that builds it, or print(v)")
-  end
   local function line(code, comment) return fmt("%-24s-- %s", code .. " ", comment) end
   local out = {
     fmt("-- railvib %s vehicle file: vehicle.load(path) reads it back exactly.", core.version),
@@ -91,6 +112,7 @@ function M.text(v)
       out[#out + 1] = line(r.name .. " = " .. exact(e[f]), fmt("%s (%s, %s)", r.meaning, r.symbol, r.unit))
     end
   end
+  if p.carbody then out[#out + 1] = carbody_text(p.carbody) end
   return concat(out, "\n") .. "\n"
 end
 
@@ -114,6 +136,7 @@ local function settable()
   local out = {}
   for i, n in ipairs(core.settable) do out[i] = n end
   out[#out + 1] = "case"
+  out[#out + 1] = "carbody"
   return out
 end
 
@@ -168,30 +191,40 @@ local function load_(path)
   local vals, lines = run(text or "", path)
   for k, x in pairs(vals) do
     local okval = k == "case" and type(x) == "string" or
-                  (k ~= "case" and type(x) == "number" and x == x and x ~= math.huge and x ~= -math.huge)
+                  k == "carbody" and (type(x) == "table" or type(x) == "string") or
+                  (k ~= "case" and k ~= "carbody" and type(x) == "number" and x == x and x ~= math.huge and x ~= -math.huge)
     if not okval then
-      local want = k == "case" and "a case: " .. quotecases() or "a finite number"
+      local want = k == "case" and "a case: " .. quotecases() or
+                   k == "carbody" and "{modes = {...}} or a carbody file's name (help \"carbody\")" or
+                   "a finite number"
       raise(fmt("vehicle.load: %s: parameter '%s': expected %s, got %s", where(path, lines[k]), k,
                 want, core._describe(x)))
     end
   end
+  if type(vals.carbody) == "string" and not vals.carbody:find("^/") then   -- beside the file
+    vals.carbody = (path:match("^(.*/)") or "") .. vals.carbody
+  end
   local ok, v = pcall(core.vehicle, vals)
   if not ok then
     local msg = tostring(v):gsub("^.-vehicle: ", "")
-    local name = msg:match("^parameter '([%w_]+)'") or msg:match("^([%w_]+) = ")
+    local name = msg:match("^parameter '([%w_]+)'") or msg:match("^([%w_]+) = ") or
+                 msg:match("^(carbody)[%.: ]")
     raise(fmt("vehicle.load: %s: %s", where(path, name and lines[name]), msg))
   end
   return v
 end
 
--- The paper's vehicle as a file (lua/railvib/vehicles/reference.lua).
-local function reffile()
+-- A file shipped in lua/railvib/vehicles/: reference.lua, the paper's
+-- vehicle; beam_bending.csv, its beam's first bending mode as a carbody
+-- file (man/update-carbody writes it).
+local function shipped(name)
   local here = debug.getinfo(1, "S").source:match("^@(.*[/\\])[^/\\]*$") or "./"
-  return here .. "vehicles/reference.lua"
+  return here .. "vehicles/" .. name
 end
 
 function M.install(rv)
-  local fields = {load = load_, reference = reffile()}
+  local fields = {load = load_, reference = shipped("reference.lua"),
+                  beam_bending = shipped("beam_bending.csv")}
   rv.vehicle = setmetatable(fields, {
     __call = core._vehicle_call,      -- vehicle(...) is core.vehicle(...), its errors at the caller
     __name = "railvib.vehicle_constructor",

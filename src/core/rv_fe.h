@@ -30,6 +30,23 @@ typedef struct rv_fe {
 ** mode and field]. */
 RV_API rv_status rv_fe_check(const rv_fe *fe, double lc, rv_error *e);
 
+/* What rv_fe_check_at found wrong: the mode (0-based) and its field, and
+** for RV_FE_POS and RV_FE_VAL the sample (0-based): so that a reader of a
+** file can name the line and cell the value came from. */
+typedef enum rv_fe_field {
+  RV_FE_NONE, RV_FE_COUNT, RV_FE_F, RV_FE_ZETA, RV_FE_MASS,
+  RV_FE_SHAPE,              /* the samples as a whole: their number, all 0 */
+  RV_FE_POS, RV_FE_VAL      /* x[sample], X[sample] */
+} rv_fe_field;
+typedef struct rv_fe_where {
+  rv_fe_field field;
+  int mode, sample;
+} rv_fe_where;
+
+/* rv_fe_check, and where (may be NULL) what it found wrong (RV_FE_NONE:
+** nothing; RV_FE_COUNT: the number of modes). */
+RV_API rv_status rv_fe_check_at(const rv_fe *fe, double lc, rv_fe_where *where, rv_error *e);
+
 /* Mode md's shape (deriv 0) or slope (1) at x in [0, lc]; NaN if the
 ** spline cannot be made (out of memory). */
 RV_API double rv_fe_X(const rv_femode *md, double x, int deriv);

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "rvl_fe.h"
+#include "rvl_fefile.h"
 #include "rvl_util.h"
 
 static int ferr(lua_State *L, const char *fn, int k, const char *field, const char *expect,
@@ -26,17 +27,49 @@ static double num(lua_State *L, const char *fn, int idx, int k, const char *fiel
   return v;
 }
 
+/* The table at idx has no key but the names in keys (NULL-terminated) or,
+** keys NULL, but 1 ... n: else raise "fn: carbody<where>: ..." (a typo
+** such as Zeta is an error, not a default). */
+static void onlykeys(lua_State *L, const char *fn, int idx, const char *where,
+                     const char *const *keys, size_t n) {
+  idx = lua_absindex(L, idx);
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    int known = 0;
+    lua_pop(L, 1);
+    if (keys == NULL)
+      known = lua_isinteger(L, -1) && lua_tointeger(L, -1) >= 1 &&
+              (size_t)lua_tointeger(L, -1) <= n;
+    else if (lua_type(L, -1) == LUA_TSTRING)
+      for (const char *const *k = keys; *k && !known; k++) known = strcmp(lua_tostring(L, -1), *k) == 0;
+    if (!known) {
+      const char *got = rvl_describe(L, -1);
+      if (keys == NULL)
+        luaL_error(L, "%s: carbody%s: expected a list (keys 1 to %d), got the key %s", fn, where,
+                   (int)n, got);
+      rvl_pushjoined(L, "", keys, (size_t)-1, ", ", "");
+      luaL_error(L, "%s: carbody%s: unknown field %s; allowed: %s", fn, where, got,
+                 lua_tostring(L, -1));
+    }
+  }
+}
+
 /* shape = {x = {...}, X = {...}} of mode k at idx into md. */
 static void samples(lua_State *L, const char *fn, int idx, int k, rv_femode *md) {
   char exp[80];
   size_t n[2];
-  const char *const key[2] = {"x", "X"};
+  const char *const key[3] = {"x", "X", NULL};
+  char where[48];
   snprintf(exp, sizeof exp, "lists x and X of 4 to %d finite numbers each, as long", RV_FE_MAXS);
   if (lua_getfield(L, idx, "shape") != LUA_TTABLE) ferr(L, fn, k, "shape", exp, -1);
+  snprintf(where, sizeof where, ".modes[%d].shape", k);
+  onlykeys(L, fn, -1, where, key, 0);
   for (int c = 0; c < 2; c++) {
     if (lua_getfield(L, -1, key[c]) != LUA_TTABLE) ferr(L, fn, k, "shape", exp, -2);
     n[c] = lua_rawlen(L, -1);
     if (n[c] < 4 || n[c] > RV_FE_MAXS || (c == 1 && n[1] != n[0])) ferr(L, fn, k, "shape", exp, -2);
+    snprintf(where, sizeof where, ".modes[%d].shape.%s", k, key[c]);
+    onlykeys(L, fn, -1, where, NULL, n[c]);
     for (size_t i = 1; i <= n[c]; i++) {
       lua_rawgeti(L, -1, (lua_Integer)i);
       if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
@@ -53,24 +86,35 @@ static void samples(lua_State *L, const char *fn, int idx, int k, rv_femode *md)
   md->ns = (int)n[0];
 }
 
-void rvl_fe_read(lua_State *L, const char *fn, int idx, rv_fe *fe) {
+void rvl_fe_read(lua_State *L, const char *fn, int idx, double lc, rv_fe *fe) {
+  static const char *const top[] = {"modes", NULL}, *const mode[] = {"f", "zeta", "mass", "shape", NULL};
   size_t n;
   idx = lua_absindex(L, idx);
   memset(fe, 0, sizeof *fe);
+  if (lua_type(L, idx) == LUA_TSTRING) {
+    rvl_fefile_read(L, fn, idx, lc, fe);
+    return;
+  }
   if (!lua_istable(L, idx) || (lua_getfield(L, idx, "modes") != LUA_TTABLE &&
                                !lua_isnil(L, -1))) {
     const char *got = rvl_describe(L, idx);
     luaL_error(L, "%s: parameter 'carbody': expected {modes = {{f =, zeta =, mass =, shape = "
-               "{x = {...}, X = {...}}}, ...}} (or {} for the beam's), got %s", fn, got);
+               "{x = {...}, X = {...}}}, ...}} (or {} for the beam's), or a carbody file's "
+               "name (help \"carbody\"), got %s", fn, got);
   }
+  onlykeys(L, fn, idx, "", top, 0);
   if (lua_isnil(L, -1)) { lua_pop(L, 1); return; }      /* {}: the beam */
   n = lua_rawlen(L, -1);
   if (n < 1 || n > RV_NBEND_MAX)
     luaL_error(L, "%s: carbody.modes: expected 1 to %d modes, got %d", fn, RV_NBEND_MAX, (int)n);
+  onlykeys(L, fn, -1, ".modes", NULL, n);
   for (size_t k = 1; k <= n; k++) {
     rv_femode *md = &fe->mode[k - 1];
+    char where[32];
     if (lua_rawgeti(L, -1, (lua_Integer)k) != LUA_TTABLE)
       ferr(L, fn, (int)k, "", "a mode {f =, zeta =, mass =, shape =}", -1);
+    snprintf(where, sizeof where, ".modes[%d]", (int)k);
+    onlykeys(L, fn, -1, where, mode, 0);
     md->f = num(L, fn, lua_gettop(L), (int)k, "f", "a frequency in Hz");
     md->zeta = num(L, fn, lua_gettop(L), (int)k, "zeta", "a damping ratio");
     md->mass = num(L, fn, lua_gettop(L), (int)k, "mass", "a modal mass in kg");

@@ -37,6 +37,7 @@
 #include "rvl_montecarlo.h"
 #include "rvl_shard.h"
 #include "rvl_vehfile.h"
+#include "rvl_fefile.h"
 
 volatile sig_atomic_t rvl_interrupted = 0;
 volatile sig_atomic_t rvl_keep_partial = 0;
@@ -379,6 +380,7 @@ int luaopen_railvib_core(lua_State *L) {
   lua_pushinteger(L, RVL_RECORDS_MAXCELLS); lua_setfield(L, -2, "record_cells");
   lua_pushinteger(L, RVL_SHARD_MAX);    lua_setfield(L, -2, "shards");
   rvl_vehfile_register(L, -2, -1);      /* _vehfile_run, its limits */
+  rvl_fefile_register(L, -1);           /* a carbody file's */
   lua_setfield(L, -2, "limits");
   return 1;
 }

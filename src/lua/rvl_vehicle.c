@@ -279,6 +279,7 @@ static void fromtable(lua_State *L, int idx, rv_params *p, const char *fn) {
   rv_params q = *p;
   rv_case c = p->rodcase;
   rv_error e;
+  int carbody = 0;
   idx = lua_absindex(L, idx);
   lua_pushnil(L);
   while (lua_next(L, idx) != 0) {
@@ -292,7 +293,7 @@ static void fromtable(lua_State *L, int idx, rv_params *p, const char *fn) {
     if (strcmp(name, "case") == 0) {
       casename(L, fn, -1, &c);
     } else if (strcmp(name, "carbody") == 0) {
-      rvl_fe_read(L, fn, -1, &q.fe);       /* checked with the whole set below */
+      carbody = 1;                          /* read once lc is the set's, below */
     } else if (strcmp(name, "equipment") == 0) {
       if (n + 4 * RV_NEQ_MAX > MAXSET) luaL_error(L, "%s: too many parameters", fn);
       n += rvl_equip_check(L, fn, -1, p->lc, names + n, vals + n);
@@ -309,8 +310,13 @@ static void fromtable(lua_State *L, int idx, rv_params *p, const char *fn) {
     }
     lua_pop(L, 1);
   }
-  if (rvl_params_apply(&q, n, names, vals, &e) != RV_OK || rv_params_check(&q, &e) != RV_OK)
-    rvl_coreerror(L, fn, &e);
+  if (rvl_params_apply(&q, n, names, vals, &e) != RV_OK) rvl_coreerror(L, fn, &e);
+  if (carbody) {                            /* a file's checked against lc at once */
+    lua_getfield(L, idx, "carbody");
+    rvl_fe_read(L, fn, -1, q.lc, &q.fe);
+    lua_pop(L, 1);
+  }
+  if (rv_params_check(&q, &e) != RV_OK) rvl_coreerror(L, fn, &e);
   q.rodcase = c;
   *p = q;
 }
@@ -424,7 +430,7 @@ static int v_newindex(lua_State *L) {
   }
   if (strcmp(key, "carbody") == 0) {
     rv_params q = v->p;
-    rvl_fe_read(L, "vehicle", 3, &q.fe);
+    rvl_fe_read(L, "vehicle", 3, q.lc, &q.fe);
     if (rv_params_check(&q, &e) != RV_OK) return rvl_coreerror(L, "vehicle", &e);
     v->p = q;
     invalidate(L, v);

@@ -348,12 +348,44 @@ static void fe_beam_mode_is_the_beam(void **st) {
   assert_error(rv_params_check(&q, &e), RV_EINVAL, &e, "modes[1].shape.x[64]", "lc = 26.4", NULL);
 }
 
+/* rv_fe_check_at says where it found a fault, for a file's reader to name
+** the line: the mode, the field, the sample. */
+static void fe_check_says_where(void **st) {
+  rv_fe fe = {.n = 2};
+  rv_fe_where w;
+  rv_error e;
+  (void)st;
+  for (int k = 0; k < 2; k++) {
+    fe.mode[k] = (rv_femode){.f = 8 + k, .zeta = 0.02, .mass = 1e4, .ns = 4,
+                             .x = {0, 5, 10, 20}, .X = {1, 0, -1, 1}};
+  }
+  assert_int_equal(rv_fe_check_at(&fe, 20, &w, &e), RV_OK);
+  assert_int_equal(w.field, RV_FE_NONE);
+  fe.mode[1].zeta = 11;
+  assert_error(rv_fe_check_at(&fe, 20, &w, &e), RV_EINVAL, &e, "modes[2].zeta", NULL);
+  assert_true(w.field == RV_FE_ZETA && w.mode == 1);
+  fe.mode[1].zeta = 0.02;
+  fe.mode[1].x[2] = 4;
+  assert_error(rv_fe_check_at(&fe, 20, &w, &e), RV_EINVAL, &e, "modes[2].shape.x[3]", NULL);
+  assert_true(w.field == RV_FE_POS && w.mode == 1 && w.sample == 2);
+  fe.mode[1].x[2] = 10;
+  assert_error(rv_fe_check_at(&fe, 21, &w, &e), RV_EINVAL, &e, "modes[1].shape.x[4]", "lc = 21", NULL);
+  assert_true(w.field == RV_FE_POS && w.mode == 0 && w.sample == 3);
+  fe.mode[0].ns = 3;
+  assert_error(rv_fe_check_at(&fe, 20, &w, &e), RV_EINVAL, &e, "modes[1].shape", "4 to", NULL);
+  assert_true(w.field == RV_FE_SHAPE && w.mode == 0);
+  fe.n = RV_NBEND_MAX + 1;
+  assert_int_equal(rv_fe_check_at(&fe, 20, NULL, &e), RV_EINVAL);     /* where may be NULL */
+  assert_int_equal(rv_fe_check_at(&fe, 20, &w, &e), RV_EINVAL);
+  assert_int_equal(w.field, RV_FE_COUNT);
+}
+
 static const struct CMUnitTest tests[] = {
   cmocka_unit_test(equal_bogies_are_the_paper), cmocka_unit_test(names_per_bogie),
   cmocka_unit_test(grid_against_direct), cmocka_unit_test(six_lags_meet_four),
   cmocka_unit_test(modes_per_bogie), cmocka_unit_test(equipment_against_direct),
   cmocka_unit_test(stiff_item_is_carbody_mass), cmocka_unit_test(equipment_modes_and_names),
   cmocka_unit_test(bushed_rods), cmocka_unit_test(bushed_modes),
-  cmocka_unit_test(fe_beam_mode_is_the_beam),
+  cmocka_unit_test(fe_beam_mode_is_the_beam), cmocka_unit_test(fe_check_says_where),
 };
 const test_list general_tests = {tests, sizeof tests / sizeof tests[0]};

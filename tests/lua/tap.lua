@@ -80,6 +80,14 @@ function T.readfile(path)
   return s
 end
 
+-- Write text to path (whole, binary); the path.
+function T.writefile(path, text)
+  local f = assert(io.open(path, "wb"))
+  f:write(text)
+  f:close()
+  return path
+end
+
 -- This process's id, for a test that sends it SIGINT (kill -INT), or nil
 -- and the reason to skip: no /proc/self, no kill, or SIGINT ignored since
 -- the start (a background job, nohup: the program then leaves it ignored,

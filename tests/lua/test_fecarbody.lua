@@ -28,12 +28,19 @@ do
   local w = vehicle{carbody = {modes = {mode, {f = 22.05, zeta = 0.015, mass = 35000, shape = {x = x, X = X2}}}}}
   T.is(#w:modes(), 8, "two FE modes: eight modes")
 end
-T.err(function() v:save(T.tmp .. "/railvib_fe.vehicle.lua") end, "cannot be written as a vehicle file", "save refuses")
-T.ok(io.open(T.tmp .. "/railvib_fe.vehicle.lua") == nil, "and writes nothing")
+do   -- a vehicle file holds the modes, exact (tests/lua/test_fefile.lua: the rest)
+  local path = T.tmp .. "/railvib_fe.vehicle.lua"
+  v:save(path)
+  T.is(tostring(vehicle.load(path)), tostring(v), "v:save writes the modes and vehicle.load reads them back")
+  os.remove(path)
+end
 local function bad(m) return function() vehicle{carbody = {modes = {m}}} end end
 local function with(k, val) local m = {} for a, b in pairs(mode) do m[a] = b end m[k] = val return m end
 T.err(bad(with("f", 0 / 0)), "carbody.modes[1].f", "NaN f")
 T.err(bad(with("mass", -1)), "carbody: modes[1].mass", "negative mass")
 T.err(bad(with("shape", {x = {0, 1, 2}, X = {1, 2, 3}})), "carbody.modes[1].shape", "too few samples")
 T.err(bad(with("shape", {x = {0, 1, 2, 3}, X = {1, 2, 3, 4}})), {"modes[1].shape.x[4]", "lc = 26.4"}, "short of the carbody")
-T.err(function() vehicle{carbody = 5} end, "parameter 'carbody'", "not a table")
+T.err(function() vehicle{carbody = 5} end, {"parameter 'carbody'", "or a carbody file's name"}, "not a table")
+T.err(bad(with("Zeta", 0.02)), {"carbody.modes[1]: unknown field \"Zeta\"; allowed: f, zeta, mass, shape"}, "a key it does not know")
+T.err(function() vehicle{carbody = {modes = {mode}, mode = 1}} end, "carbody: unknown field \"mode\"; allowed: modes", "and at the top")
+T.err(function() vehicle{carbody = {modes = {mode, [3] = mode}}} end, "carbody.modes: expected a list (keys 1 to", "a list with a hole")
