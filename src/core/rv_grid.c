@@ -20,6 +20,8 @@
 #include "rv_gridimpl.h"
 #include "rv_frf.h"
 #include "rv_modes.h"
+#include "rv_poles.h"
+#include "rv_habtree.h"
 #include "rv_comfort.h"
 #include "rv_math.h"
 
@@ -35,10 +37,6 @@
 ** panel's integrand (tests/core/test_grid.c checks 1e-6 against a grid
 ** refined three times and against adaptive quadrature). */
 #define RHO_MIN 2.75
-/* The EN 12299 weighting, smooth but not a pole of the model: a panel is
-** halved while its halves change the integral of |Hab|^2 by more than this
-** share. */
-#define HAB_TOL 1e-10
 /* A mode whose damping ratio is below 1e-12 is undamped for the grid: its
 ** half-power width is below the panels' rounding. */
 #define UNDAMPED_ZETA 1e-12
@@ -120,34 +118,62 @@ static rv_status undamped_mode(const rv_model *m, const rv_mode *md, rv_error *e
 }
 
 /* The poles that shape the panels: each oscillating mode that reaches the
-** carbody, at +-w + i |Re s|; the sharpest names itself for messages. */
+** carbody, at +-w + i |Re s|; the sharpest is kept for messages. */
 typedef struct poles { int n; double re[MAXPOLES], im[MAXPOLES]; } poles;
 
-static rv_status find_poles(rv_prep *pp, poles *pl, rv_error *e) {
+/* Pole s (Im s > 0) into pl; the sharpest seen from the band so far is
+** *sharpest wide (a peak outside the band is as wide as its distance). */
+static void add_pole(rv_prep *pp, poles *pl, double complex s, double *sharpest) {
+  double w = cimag(s), re = fabs(creal(s));
+  double dist = w < pp->wa ? pp->wa - w : w > pp->wb ? w - pp->wb : 0;
+  double width = re > dist ? re : dist;
+  pl->re[pl->n] = w; pl->im[pl->n++] = re;
+  pl->re[pl->n] = -w; pl->im[pl->n++] = re;
+  if (width < *sharpest) {
+    *sharpest = width;
+    pp->sharp_s = s;
+    pp->sharp_f = cabs(s) / (2 * RV_PI);
+    pp->sharp_zeta = -creal(s) / cabs(s);
+  }
+}
+
+/* The poles from the full modes, which know each one's share of the
+** carbody's energy: for an undamped pole in the band, which is an error
+** only if it reaches the carbody (and then names it), and for an
+** eigenproblem rv_poles_body could not solve (whose message they give). */
+static rv_status poles_from_modes(rv_prep *pp, poles *pl, double *sharpest, rv_error *e) {
   rv_modes ms;
   rv_status st;
-  double sharpest = INFINITY;
   if ((st = rv_modes_compute(&pp->m, &ms, e)) != RV_OK) return st;
-  snprintf(pp->sharp, sizeof pp->sharp, "the band itself");
   pl->n = 0;
   for (int k = 0; k < ms.n && pl->n + 3 <= MAXPOLES; k++) {
     const rv_mode *md = &ms.mode[k];
-    double w = cimag(md->s), re = fabs(creal(md->s));
-    double body = 0;
-    double dist = w < pp->wa ? pp->wa - w : w > pp->wb ? w - pp->wb : 0;
+    double w = cimag(md->s), re = fabs(creal(md->s)), body = 0;
     for (int i = 0; i < RV_NCB(&pp->m); i++) body += md->energy[i];
     if (!(w > 0) || body < BODY_SHARE) continue;
-    if (re <= UNDAMPED_ZETA * w && dist == 0)
+    if (re <= UNDAMPED_ZETA * w && w >= pp->wa && w <= pp->wb)
       return undamped_mode(&pp->m, md, e);
-    pl->re[pl->n] = w; pl->im[pl->n++] = re;
-    pl->re[pl->n] = -w; pl->im[pl->n++] = re;
-    /* seen from the band, a peak outside it is as wide as its distance */
-    if ((re > dist ? re : dist) < sharpest) {
-      sharpest = re > dist ? re : dist;
-      snprintf(pp->sharp, sizeof pp->sharp, "'%s'", md->name);
-      pp->sharp_f = md->f;
-      pp->sharp_zeta = md->zeta;
-    }
+    add_pole(pp, pl, md->s, sharpest);
+  }
+  return RV_OK;
+}
+
+static rv_status find_poles(rv_prep *pp, poles *pl, rv_error *e) {
+  double complex s[RV_POLES_MAX];
+  double sharpest = INFINITY;
+  int n;
+  rv_status st = rv_poles_body(&pp->m, s, &n, NULL);
+  pp->sharp_s = 0;
+  pl->n = 0;
+  for (int k = 0; st == RV_OK && k < n && pl->n + 3 <= MAXPOLES; k++) {
+    double w = cimag(s[k]);
+    if (fabs(creal(s[k])) <= UNDAMPED_ZETA * w && w >= pp->wa && w <= pp->wb) st = RV_ENUMERIC;
+    else add_pole(pp, pl, s[k], &sharpest);
+  }
+  if (st != RV_OK) {
+    sharpest = INFINITY;
+    pp->sharp_s = 0;
+    if ((st = poles_from_modes(pp, pl, &sharpest, e)) != RV_OK) return st;
   }
   /* the built-in spectra's corner Omega_c at the slowest speed: G's pole
   ** at i V Omega_c, where the response is not small */
@@ -156,42 +182,37 @@ static rv_status find_poles(rv_prep *pp, poles *pl, rv_error *e) {
   return RV_OK;
 }
 
-/* rho = |z + sqrt(z^2 - 1)| >= 1 for the pole z in the panel's units. */
-static double ellipse_rho(double complex z) {
-  double complex s = csqrt(z * z - 1);
-  double a = cabs(z + s), b = cabs(z - s);
-  return a > b ? a : b;
+/* Whether the pole z (in the panel's units: the panel is [-1, 1]) lies
+** inside the Bernstein ellipse of sum of half-axes RHO_MIN, whose half-axes
+** are (rho + 1/rho)/2 and (rho - 1/rho)/2: no root to take. */
+static int in_ellipse(double complex z) {
+  static const double a = 0.5 * (RHO_MIN + 1 / RHO_MIN), b = 0.5 * (RHO_MIN - 1 / RHO_MIN);
+  double x = creal(z) / a, y = cimag(z) / b;
+  return x * x + y * y < 1;
 }
 
-static double hab_gl(const rv_prep *pp, double a, double h) {
-  double s = 0;
-  for (int i = 0; i < NGL; i++)
-    s += pp->fl.w[i] * rv_filter_hab2(a + 0.5 * h * (1 + pp->fl.x[i]));
-  return 0.5 * h * s;
-}
-
-static int panel_ok(const rv_prep *pp, const poles *pl, double a, double h) {
-  double c = a + 0.5 * h, r = 0.5 * h, q, q2;
+static int panel_ok(const rv_prep *pp, const poles *pl, const rv_habtree *ht, double a,
+                    double h, int d) {
+  double c = a + 0.5 * h, r = 0.5 * h;
   for (int k = 0; k < pl->n; k++)
-    if (ellipse_rho((pl->re[k] + I * pl->im[k] - c) / r) < RHO_MIN) return 0;
-  q = hab_gl(pp, a, h);
-  q2 = hab_gl(pp, a, 0.5 * h) + hab_gl(pp, a + 0.5 * h, 0.5 * h);
-  return fabs(q - q2) <= HAB_TOL * fabs(q2);
+    if (in_ellipse((pl->re[k] + I * pl->im[k] - c) / r)) return 0;
+  return rv_habtree_ok(ht, &pp->fl, a, h, d);
 }
 
 /* Append panel [a, a + h] of depth d, halved while it fails; past
 ** MAXNODES (or MAXDEPTH halvings) pp->need says so and nothing more is
 ** stored. */
-static rv_status split(rv_prep *pp, const poles *pl, double a, double h, int d, size_t *cap) {
+static rv_status split(rv_prep *pp, const poles *pl, const rv_habtree *ht, double a, double h,
+                       int d, size_t *cap) {
   if (pp->need * NGL > MAXNODES) return RV_OK;        /* refused already: stop */
-  if (!panel_ok(pp, pl, a, h)) {
+  if (!panel_ok(pp, pl, ht, a, h, d)) {
     rv_status st;
     if (d == MAXDEPTH) {              /* a resonance narrower than 2^-40 of the band */
       pp->need = MAXNODES;
       return RV_OK;
     }
-    st = split(pp, pl, a, 0.5 * h, d + 1, cap);
-    return st != RV_OK ? st : split(pp, pl, a + 0.5 * h, 0.5 * h, d + 1, cap);
+    st = split(pp, pl, ht, a, 0.5 * h, d + 1, cap);
+    return st != RV_OK ? st : split(pp, pl, ht, a + 0.5 * h, 0.5 * h, d + 1, cap);
   }
   for (int s = 0, n = 1 << pp->refine; s < n; s++) {
     int k = d + pp->refine;
@@ -218,11 +239,13 @@ static rv_status build_panels(rv_prep *pp, rv_error *e) {
   rv_status st;
   size_t cap = 0;
   double h = (pp->wb - pp->wa) / NBASE;
+  const rv_habtree *ht;
   if ((st = find_poles(pp, &pl, e)) != RV_OK) return st;
+  ht = rv_habtree_get(pp->wa, pp->wb, NBASE, &pp->fl);
   pp->r0 = 0.5 * h;
   for (int k = 0; k < MAXCLASS; k++) pp->rk[k] = ldexp(pp->r0, -k);
   for (int b = 0; b < NBASE; b++)
-    if (split(pp, &pl, pp->wa + b * h, h, 0, &cap) != RV_OK)
+    if (split(pp, &pl, ht, pp->wa + b * h, h, 0, &cap) != RV_OK)
       return rv_seterr(e, RV_ENOMEM, "grid: out of memory");
   return RV_OK;
 }
@@ -258,20 +281,36 @@ size_t rv_prep_nodes(const rv_prep *pp, double kmh) {
   return pp->need * NGL <= MAXNODES ? pp->npan * NGL : 0;
 }
 
+/* The name of the sharpest resonance: its mode's, the full modes solved
+** for it (an error's path only), into buf. */
+static void sharp_name(const rv_prep *pp, char *buf, size_t size) {
+  rv_modes *ms = pp->sharp_s != 0 ? malloc(sizeof *ms) : NULL;
+  int best = -1;
+  snprintf(buf, size, pp->sharp_s != 0 ? "a mode" : "the band itself");
+  if (ms && rv_modes_compute(&pp->m, ms, NULL) == RV_OK)
+    for (int k = 0; k < ms->n; k++)
+      if (best < 0 || cabs(ms->mode[k].s - pp->sharp_s) < cabs(ms->mode[best].s - pp->sharp_s))
+        best = k;
+  if (best >= 0) snprintf(buf, size, "'%s'", ms->mode[best].name);
+  free(ms);
+}
+
 /* The sharpest resonance is too narrow for the band.  Its width is zeta
 ** times its frequency: say which of the two makes it narrow. */
 static rv_status too_sharp(const rv_prep *pp, rv_error *e) {
+  char name[RV_NAME_MAX + 2];
+  sharp_name(pp, name, sizeof name);
   if (pp->sharp_zeta < LIGHT_ZETA)
     return rv_seterr(e, RV_EINVAL,
                      "grid: the sharpest resonance, %s at %.4g Hz (zeta = %.3g), needs more "
                      "than %u frequency nodes over this band: it is too lightly damped "
                      "for the band; narrow the band or add damping",
-                     pp->sharp, pp->sharp_f, pp->sharp_zeta, MAXNODES);
+                     name, pp->sharp_f, pp->sharp_zeta, MAXNODES);
   return rv_seterr(e, RV_EINVAL,
                    "grid: the sharpest resonance, %s at %.4g Hz (zeta = %.3g), is only %.3g Hz "
                    "wide for its low frequency, needing more than %u nodes over this band: "
                    "narrow the band or check the stiffnesses (a nearly free body)",
-                   pp->sharp, pp->sharp_f, pp->sharp_zeta, pp->sharp_zeta * pp->sharp_f,
+                   name, pp->sharp_f, pp->sharp_zeta, pp->sharp_zeta * pp->sharp_f,
                    MAXNODES);
 }
 

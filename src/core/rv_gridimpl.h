@@ -55,7 +55,7 @@ struct rv_prep {
   rv_model m;
   int nlag;               /* 4, or 6 when the bogies' wheelbases differ */
   double wa, wb;          /* band, rad/s */
-  char sharp[RV_NAME_MAX];  /* the sharpest resonance, for messages */
+  double complex sharp_s;   /* the sharpest resonance (0: none), for messages */
   double sharp_f, sharp_zeta;
   int refine;
   rv_filon fl;

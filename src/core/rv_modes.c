@@ -270,15 +270,7 @@ rv_status rv_modes_compute(const rv_model *m, rv_modes *out, rv_error *e) {
     goto done;
   }
   /* first-order form: d/dt [q; v] = [0 I; -M^-1 K  -M^-1 C] [q; v] */
-  if (m->nbush) rv_bush_firstorder(m, A->data, dim);
-  else
-    for (int i = 0; i < N; i++) {
-      gsl_matrix_set(A, i, N + i, 1.0);
-      for (int j = 0; j < N; j++) {
-        gsl_matrix_set(A, N + i, j, -m->K[i][j] / m->M[i]);
-        gsl_matrix_set(A, N + i, N + j, -m->C[i][j] / m->M[i]);
-      }
-    }
+  rv_bush_firstorder(m, A->data, dim);
   if (gsl_eigen_nonsymmv(A, ev, evec, ws) != GSL_SUCCESS) {
     st = no_convergence(m, "damped", e);
     goto done;

@@ -142,41 +142,36 @@ static void bench_general(ctx *paper, double tprep, double tfresh) {
 
 /* What bounds a Monte Carlo (a new vehicle each sample, a few speeds):
 ** each sample builds its model and grid afresh, so its cost is the
-** model, the modes that place the panels, the panels, the nodes' solves
+** model, the panels (the carbody's poles place them), the nodes' solves
 ** with the point's coefficients, then the speeds.  The parts of one
 ** sample at 5 speeds, summed over many, by this thread's clock. */
 static void bench_montecarlo(ctx *paper) {
   rv_params p = paper->p;
-  double part[5] = {0}, x = p.lc / 2, n, sp[5] = {80, 110, 140, 170, 200};
+  double part[4] = {0}, x = p.lc / 2, n, sp[5] = {80, 110, 140, 170, 200};
   const int N = 300;
   for (int k = 0; k < N; k++) {
     rv_model m;
-    rv_modes *ms = malloc(sizeof *ms);
     rv_prep *pp;
-    double t0 = cpu(), t1, t2, t3, t4, t5;
+    double t0 = cpu(), t1, t2, t3, t4;
     p.kss = 0.6e6 * (1 + 1e-4 * k);          /* a changed parameter each sample */
     rv_model_build(&m, &p, NULL);
     t1 = cpu();
-    if (ms) rv_modes_compute(&m, ms, NULL);
-    t2 = cpu();
-    free(ms);
     if (rv_prep_new(&pp, &m, 0, 50, 0, NULL) != RV_OK) return;
-    t3 = cpu();
+    t2 = cpu();
     rv_prep_eval(pp, sp[0], &paper->t, 1, &x, NULL, &n, NULL);
-    t4 = cpu();
+    t3 = cpu();
     for (int s = 1; s < 5; s++) rv_prep_eval(pp, sp[s], &paper->t, 1, &x, NULL, &n, NULL);
-    t5 = cpu();
+    t4 = cpu();
     rv_prep_free(pp);
     paper->sink += n;
-    part[0] += t1 - t0; part[1] += t2 - t1; part[2] += t3 - t2 - (t2 - t1);
-    part[3] += t4 - t3; part[4] += t5 - t4;
+    part[0] += t1 - t0; part[1] += t2 - t1; part[2] += t3 - t2; part[3] += t4 - t3;
   }
   printf("Monte Carlo, one sample at 5 speeds (a new grid each): %5.0f us (1e4 samples: %.2f s)\n",
-         (part[0] + part[1] + part[2] + part[3] + part[4]) / N * 1e6,
-         (part[0] + part[1] + part[2] + part[3] + part[4]) / N * 1e4);
-  printf("  model %.0f, modes (placing the panels) %.0f, panels %.0f, node solves and the point\n"
-         "  with the first speed %.0f, 4 more speeds %.0f us\n", part[0] / N * 1e6,
-         part[1] / N * 1e6, part[2] / N * 1e6, part[3] / N * 1e6, part[4] / N * 1e6);
+         (part[0] + part[1] + part[2] + part[3]) / N * 1e6,
+         (part[0] + part[1] + part[2] + part[3]) / N * 1e4);
+  printf("  model %.0f, panels (the carbody's poles place them) %.0f, node solves and the\n"
+         "  point with the first speed %.0f, 4 more speeds %.0f us\n", part[0] / N * 1e6,
+         part[1] / N * 1e6, part[2] / N * 1e6, part[3] / N * 1e6);
 }
 
 /* Figure 15 of the paper: NMV and RMS at the middle and above bogie 1,

@@ -56,7 +56,7 @@ int main(void) {
                               &grid_tests, &spectrum_tests, &ranges_tests,
                               &tracks_tests, &sim_tests, &standards_tests,
                               &sigcomfort_tests, &pool_tests, &bending_tests,
-                              &cinput_tests, &general_tests, &recording_tests};
+                              &cinput_tests, &general_tests, &recording_tests, &poles_tests};
   size_t n = 0, k = 0;
   struct CMUnitTest *all;
   int failed;

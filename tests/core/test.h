@@ -24,7 +24,8 @@ typedef struct test_list {
 
 extern const test_list params_tests, model_tests, modes_tests, frf_tests,
   grid_tests, spectrum_tests, ranges_tests, tracks_tests, sim_tests, standards_tests,
-  sigcomfort_tests, pool_tests, bending_tests, cinput_tests, general_tests, recording_tests;
+  sigcomfort_tests, pool_tests, bending_tests, cinput_tests, general_tests, recording_tests,
+  poles_tests;
 
 /* |a/b - 1| <= rel, with a message naming both values */
 #define assert_rel(a, b, rel) assert_rel_((a), (b), (rel), #a, __FILE__, __LINE__)
