@@ -47,12 +47,11 @@ end
 
 ---------------------------------------------------------------- sig:psd{}
 
--- Degrees of freedom of a Welch estimate of k Hann segments overlapping by
--- half (Welch 1967): neighbours' periodograms correlate by rho = (sum w(n)
--- w(n + N/2) / sum w^2)^2 = (1/3)^2 for the Hann window.
-local function welchdof(k)
-  return 2 * k / (1 + 2 * (k - 1) / (9 * k))
-end
+-- Degrees of freedom of a Welch estimate of k Hann segments of nseg samples
+-- overlapping by half (Welch 1967; the window's overlap correlation from
+-- the core, as p:psd's: core._welchdof, window 0 = Hann, rv_window's order).
+local HANN = 0
+local function welchdof(nseg, k) return core._welchdof(HANN, nseg, k) end
 
 -- The self of a method written here, or a refusal worded as the binding's
 -- (rvl_selferror), with the call to write.
@@ -96,7 +95,7 @@ local function sigpsd(sig, opts)
   end
   -- a spectrum object as v:psd's (src/lua/rvl_spectrum.c), of the samples alone
   -- (the signal too: one of v:simulate's names its peaks' modes as v:psd's do)
-  return call(core._spectrum, f, p, {df = fs / nseg, fs = fs, segments = k, dof = welchdof(k),
+  return call(core._spectrum, f, p, {df = fs / nseg, fs = fs, segments = k, dof = welchdof(nseg, k),
                                      what = sig.what, unit = sig.unit,
                                      label = "Welch, " .. sig.what, signal = sig})
 end

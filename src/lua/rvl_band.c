@@ -70,15 +70,19 @@ static int l_welchdof(lua_State *L) {
   return 1;
 }
 
-/* core._chi2band(dof, p) -> lo, hi: the true PSD lies within lo..hi times
-** a Welch estimate of dof degrees of freedom with probability p (the
-** estimate is S chi2(dof)/dof; GSL's chi-square quantiles). */
-static int l_chi2band(lua_State *L) {
-  double nu = luaL_checknumber(L, 1), p = luaL_checknumber(L, 2);
-  luaL_argcheck(L, nu > 0 && p > 0 && p < 1, 2, "expected dof > 0 and 0 < p < 1");
+void rvl_chi2band(double nu, double p, double *lo, double *hi) {
   rv_gsl_quiet();
-  lua_pushnumber(L, nu / gsl_cdf_chisq_Pinv((1 + p) / 2, nu));
-  lua_pushnumber(L, nu / gsl_cdf_chisq_Pinv((1 - p) / 2, nu));
+  *lo = nu / gsl_cdf_chisq_Pinv((1 + p) / 2, nu);
+  *hi = nu / gsl_cdf_chisq_Pinv((1 - p) / 2, nu);
+}
+
+/* core._chi2band(dof, p) -> lo, hi (rvl_chi2band) */
+static int l_chi2band(lua_State *L) {
+  double nu = luaL_checknumber(L, 1), p = luaL_checknumber(L, 2), lo, hi;
+  luaL_argcheck(L, nu > 0 && p > 0 && p < 1, 2, "expected dof > 0 and 0 < p < 1");
+  rvl_chi2band(nu, p, &lo, &hi);
+  lua_pushnumber(L, lo);
+  lua_pushnumber(L, hi);
   return 2;
 }
 

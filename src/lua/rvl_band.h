@@ -22,4 +22,9 @@
 ** core._bandgain to the module table on top of the stack. */
 void rvl_band_register(lua_State *L);
 
+/* The factors lo, hi within which the true PSD lies with probability p
+** about a Welch estimate of nu degrees of freedom (it is S chi2(nu)/nu:
+** GSL's chi-square quantiles); s:confidence and p:psd both use it. */
+void rvl_chi2band(double nu, double p, double *lo, double *hi);
+
 #endif

@@ -10,6 +10,7 @@
 #include "rvl_signal.h"
 #include "rvl_sampled.h"
 #include "rvl_welch.h"
+#include "rvl_band.h"
 
 #define TWO_PI 6.283185307179586
 
@@ -70,46 +71,17 @@ size_t rvl_welch_peaks(lua_State *L, const rvl_sampled *s, rv_peak *pk, const rv
   return np;
 }
 
-/* The standard normal quantile (Acklam's rational form, 1e-9 relative). */
-static double normq(double p) {
-  static const double a[] = {-39.6968302866538, 220.946098424521, -275.928510446969,
-                             138.357751867269, -30.6647980661472, 2.50662827745924};
-  static const double b[] = {-54.4760987982241, 161.585836858041, -155.698979859887,
-                             66.8013118877197, -13.2806815528857};
-  static const double c[] = {-0.00778489400243029, -0.322396458041136, -2.40075827716184,
-                             -2.54973253934373, 4.37466414146497, 2.93816398269878};
-  static const double d[] = {0.00778469570904146, 0.32246712907004, 2.445134137143,
-                             3.75440866190742};
-  double q, r;
-  if (p < 0.02425) {
-    q = sqrt(-2 * log(p));
-    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  }
-  if (p > 1 - 0.02425) return -normq(1 - p);
-  q = p - 0.5;
-  r = q * q;
-  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
-}
-
-/* The chi-square quantile with nu degrees of freedom at the normal's z
-** (Wilson-Hilferty). */
-static double chi2q(double nu, double z) {
-  double a = 2 / (9 * nu);
-  return nu * pow(1 - a + z * sqrt(a), 3);
-}
-
 /* Chi-square with the estimate's degrees of freedom. */
 int rvl_welch_confidence(lua_State *L, const rvl_sampled *s, int pidx) {
-  double p = 0.95;
+  double p = 0.95, lo, hi;
   if (!lua_isnoneornil(L, pidx) &&
       (lua_type(L, pidx) != LUA_TNUMBER || !((p = lua_tonumber(L, pidx)) > 0 && p < 1))) {
     const char *got = rvl_describe(L, pidx);
     return luaL_error(L, "confidence: expected a probability in (0, 1), got %s", got);
   }
-  lua_pushnumber(L, s->dof / chi2q(s->dof, normq((1 + p) / 2)));
-  lua_pushnumber(L, s->dof / chi2q(s->dof, normq((1 - p) / 2)));
+  rvl_chi2band(s->dof, p, &lo, &hi);
+  lua_pushnumber(L, lo);
+  lua_pushnumber(L, hi);
   return 2;
 }
 

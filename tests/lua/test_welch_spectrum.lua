@@ -25,7 +25,9 @@ T.is(w.n, 513, "s.n")
 T.ok(w.band[1] == 0 and w.band[2] == 50, "s.band")
 T.is(w.fs, 100, "s.fs: the signal's sample rate")
 T.is(w.segments, 38, "s.segments: 20000 samples, halves of 1024 overlapping")
-T.close(w.dof, 2 * 38 / (1 + 2 * 37 / (9 * 38)), 1e-12, "s.dof: Welch's for Hann segments")
+-- neighbours overlap by half: rho = (sum over the overlap of w(i) w(i + N/2) /
+-- sum w^2)^2 = (1/6)^2 for Hann (Percival and Walden 1993)
+T.close(w.dof, 2 * 38 / (1 + 2 * 37 / (36 * 38)), 1e-12, "s.dof: Welch's for Hann segments")
 T.is(w.what, "value", "s.what: the signal's quantity")
 T.is(w.label, "Welch, value", "s.label")
 T.ok(w.speed == nil and w.point == nil and w.vehicle == nil and w.track == nil
@@ -53,8 +55,16 @@ T.err(function() w:nmv() end, "no nmv; ask the signal (sig:nmv{}",
 T.ok(tostring(w):find("^spectrum: Welch estimate of value, 513 samples 0%-50 Hz") ~= nil,
      "tostring names the estimate", tostring(w))
 
--- the confidence band (chi-square, Wilson-Hilferty)
+-- the confidence band (GSL's chi-square quantiles; p:psd's, the same code):
+-- the tables' chi2 quantiles at 10 degrees of freedom are 3.24697 (0.025)
+-- and 20.4832 (0.975)
+local l10, h10 = core._chi2band(10, 0.95)
+T.close(l10, 10 / 20.48317735, 1e-8, "chi2 band at 10 dof: nu / chi2(0.975)")
+T.close(h10, 10 / 3.246972780, 1e-8, "chi2 band at 10 dof: nu / chi2(0.025)")
 local lo, hi = w:confidence(0.95)
+local wl, wh = core._chi2band(w.dof, 0.95)
+T.ok(lo == wl and hi == wh, "s:confidence(0.95) is the chi-square band of s.dof",
+     string.format("%g %g", lo, hi))
 T.ok(lo < 1 and hi > 1 and lo > 0.6 and hi < 1.6, "s:confidence(0.95) brackets 1",
      string.format("%g %g", lo, hi))
 local lo9, hi9 = w:confidence()
