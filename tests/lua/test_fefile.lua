@@ -196,6 +196,9 @@ loaderr("s.vehicle.lua", "carbody = {modes = {{f = '8', zeta = 0.02, mass = 1700
         {"1: carbody.modes[1].f: expected a frequency in Hz, got \"8\""}, "a string for a number")
 loaderr("f.vehicle.lua", "carbody = {modes = {" .. good .. "}, fn = function() end}\n",
         "1: a function, not data", "a function in it")
+loaderr("big.vehicle.lua", "local t = {} for i = 1, 60000 do t[i] = 0 end\n"
+        .. "carbody = {modes = {{f = 8, zeta = 0, mass = 1, shape = {x = t, X = t}}}}\n",
+        "2: its values take more than 4 MiB copied out: not a vehicle file", "a carbody too big to copy out: the sandbox's bound")
 loaderr("lc.vehicle.lua", "lc = 20\ncarbody = {modes = {" .. good .. "}}\n",
         "2: carbody: modes[1].shape.x[4]: expected lc = 20 m (the rear end), got 26.4", "samples past lc")
 os.execute("rm -rf '" .. dir .. "'")
