@@ -36,6 +36,7 @@ typedef struct profobj {
   size_t n, nev;
   size_t ngap;              /* heights that are NaN (a recording's gaps) */
   double step;              /* the even grid's step: 0 not known yet, < 0 uneven */
+  const char *cls;          /* a realisation's built-in spectrum (its speed limit), or NULL */
   double data[];            /* x[n], z[n], then the events */
 } profobj;
 
@@ -52,6 +53,7 @@ static profobj *newprofile(lua_State *L, const char *fn, size_t n, size_t nev) {
   o->nev = nev;
   o->ngap = 0;
   o->step = 0;
+  o->cls = NULL;
   o->p.n = n;
   o->p.x = o->data;
   o->p.z = o->data + n;
@@ -125,6 +127,11 @@ double *rvl_pushuniform(lua_State *L, const char *fn, size_t n, double x0, doubl
 
 double *rvl_pushprofile(lua_State *L, const char *fn, size_t n) {
   return newprofile(L, fn, n, 0)->data;
+}
+
+const char *rvl_profile_class(lua_State *L, int idx) {
+  profobj *o = luaL_testudata(L, idx, RVL_PROFILE);
+  return o ? o->cls : NULL;
 }
 
 /* ---- the view ---- */
@@ -289,6 +296,7 @@ static int l_realise(lua_State *L) {
   kind = rvl_opt_realisation(L, 5, "realise", NULL);
   n = (size_t)floor(length / dx) + 1;
   z = rvl_pushuniform(L, "realise", n, 0, dx);
+  ((profobj *)lua_touserdata(L, -1))->cls = t.name;    /* the built-ins' static names */
   rvl_track_use(L, &t);
   rvl_progress_start(L, &pr, "realise", 1);
   rvl_progress_check(&pr, rv_profile_realise_cb(&t, dx, n, (unsigned long)seed, kind, z,

@@ -21,6 +21,10 @@ const rv_profile *rvl_toprofile(lua_State *L, int idx, const char *fn, const cha
 ** returns the heights, or raises fn's message when n is past the limit. */
 double *rvl_pushuniform(lua_State *L, const char *fn, size_t n, double x0, double dx);
 
+/* The built-in spectrum a realisation at idx was made of (its name, for
+** the class's speed limit: rvl_trackwarn.h), or NULL. */
+const char *rvl_profile_class(lua_State *L, int idx);
+
 /* The names of rv_realisation, in its order: "gaussian", "fixed". */
 extern const char *const rvl_realisations[];
 /* Field "realisation" of the option table at tidx (absent: gaussian), or

@@ -122,6 +122,11 @@ static void readtrack(lua_State *L, plan *P) {
     if (o->realisation_given)
       luaL_error(L, "simulate: option 'realisation': a profile is not random: the option "
                  "needs a track spectrum");
+    if (rvl_profile_class(L, 3)) {             /* a class's realisation keeps its limit */
+      rv_track cls = {0};
+      cls.name = rvl_profile_class(L, 3);
+      rvl_track_speedcheck(L, &cls, o->kmh, o->nspeed);
+    }
     return;
   }
   if (!(o->duration > 0 || o->length > 0))

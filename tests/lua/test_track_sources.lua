@@ -137,5 +137,17 @@ do
         "a sink that raises makes it an error")
   railvib.warnings.sink = nil
   T.ok(pcall(v.rms, v, {speed = 300, track = "fra3"}), "sink = nil: the warning goes nowhere")
+  -- a profile realised from a class keeps its limit; a profile of samples has none
+  railvib.warnings._warned = nil
+  got = {}
+  railvib.warnings.sink = function(msg) got[#got + 1] = msg end
+  local p = railvib.track("fra4"):realise{length = 200, dx = 0.5, seed = 1}
+  v:simulate{speed = 100, track = p}
+  T.is(#got, 0, "v:simulate on a realisation of fra4 within its limit: nothing")
+  v:simulate{speed = 160, track = p}
+  T.ok(#got == 1 and got[1]:find('"fra4"', 1, true) and got[1]:find("160 km/h", 1, true),
+       "v:simulate on a realisation of fra4 above its limit warns", got[1])
+  v:simulate{speed = 300, track = railvib.profile{x = p.x, z = p.z}}
+  T.is(#got, 1, "a profile of samples has no class to warn of")
   railvib.warnings.sink = default
 end
