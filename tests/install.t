@@ -126,6 +126,16 @@ t_noglobal() {
 ok 'lua5.4: require "railvib" writes no global; railvib.globals() the four' t_noglobal
 ok 'lua5.4: the globals, the modes and help() as the program' t_modes
 ok 'lua5.4: an installed study prints what the program prints' t_study
+# A study that ends itself (study.finish: --help, a usage error) ends a
+# stock lua5.4 with its status and no message, as it ends the program.
+t_finish() {
+  stock lua5.4 "$P/share/railvib/scripts/vehicles.lua" --help >"$tmp/fin.out" 2>"$tmp/fin.err" &&
+    grep -q -- '--help' "$tmp/fin.out" && ! [ -s "$tmp/fin.err" ] &&
+    { stock lua5.4 "$P/share/railvib/scripts/vehicles.lua" --bogus >/dev/null 2>"$tmp/fin.err"
+      [ $? -eq 2 ]; } && grep -q -- '--bogus' "$tmp/fin.err" &&
+    ! grep -q 'ended itself' "$tmp/fin.err"
+}
+ok 'lua5.4: a study ending itself exits with its status (--help 0, a bad option 2)' t_finish
 ok "lua5.4: a Ctrl-C between the binding's calls is interrupted!" t_ctrlc
 
 # C, through pkg-config: shared (the soname), static (no librailvib at run time).

@@ -142,9 +142,12 @@ end
 -- End the script with status (q at a pause: 0; study.args' status) by
 -- raising errors.QUIT: the program ends with that status; at the prompt,
 -- under dofile or railvib.run, the script alone ends (the session and its
--- variables stay).  The library never calls os.exit.
+-- variables stay).  Under a stock lua5.4 (lua5.4 script.lua), where
+-- nothing catches it, the process ends with the status, as the program
+-- would: that is the one os.exit of the library.
 function study.finish(status)
   errors.QUIT.status = status or 0
+  if errors.quit_catchers == 0 then os.exit(errors.QUIT.status, true) end
   error(errors.QUIT, 0)
 end
 

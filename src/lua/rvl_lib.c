@@ -395,6 +395,13 @@ static int open_all(lua_State *L) {
   if (lua_getfield(L, -1, "globals") != LUA_TFUNCTION)
     return luaL_error(L, "railvib: the Lua library has no railvib.globals");
   lua_call(L, 0, 0);
+  /* the program catches a script's errors.QUIT (rvr_run.c): study.finish
+  ** raises it instead of ending the process */
+  lua_getglobal(L, "require");
+  lua_pushliteral(L, "railvib.errors");
+  lua_call(L, 1, 1);
+  lua_pushinteger(L, 1);
+  lua_setfield(L, -2, "quit_catchers");
   return 0;
 }
 
