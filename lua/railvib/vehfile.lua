@@ -18,7 +18,9 @@ A file is Lua text of assignments `name = value`; it runs as data
 only math to read (its own: its random stream is not the program's), no
 string methods, and its size, memory, steps and time bounded (M.limits,
 which help "vehiclefile" states); every name it sets must be a settable
-parameter or case.  Errors name the file, the line and the parameter.
+parameter, case or carbody (a finite-element carbody's modes, or a carbody
+file's name, found beside the file).  Errors name the file, the line and
+the parameter.
 ]]
 
 local core = require "railvib.core"
@@ -176,6 +178,18 @@ local function run(chunk, path)
   return vals, lines
 end
 
+-- Whether x may be the value of k in a file, and what k takes: case a
+-- case's name; carbody its modes (checked by core.vehicle: their shape,
+-- keys and numbers) or a carbody file's name; the rest finite numbers.
+local function valid(k, x)
+  if k == "case" then return type(x) == "string", "a case: " .. quotecases() end
+  if k == "carbody" then
+    return type(x) == "table" or type(x) == "string",
+           "{modes = {...}} or a carbody file's name (help \"carbody\")"
+  end
+  return type(x) == "number" and x == x and x ~= math.huge and x ~= -math.huge, "a finite number"
+end
+
 local function load_(path)
   if type(path) ~= "string" then
     raise(fmt("vehicle.load: expected a file name, e.g. vehicle.load(\"my.vehicle.lua\"), got %s",
@@ -190,13 +204,8 @@ local function load_(path)
   end
   local vals, lines = run(text or "", path)
   for k, x in pairs(vals) do
-    local okval = k == "case" and type(x) == "string" or
-                  k == "carbody" and (type(x) == "table" or type(x) == "string") or
-                  (k ~= "case" and k ~= "carbody" and type(x) == "number" and x == x and x ~= math.huge and x ~= -math.huge)
+    local okval, want = valid(k, x)
     if not okval then
-      local want = k == "case" and "a case: " .. quotecases() or
-                   k == "carbody" and "{modes = {...}} or a carbody file's name (help \"carbody\")" or
-                   "a finite number"
       raise(fmt("vehicle.load: %s: parameter '%s': expected %s, got %s", where(path, lines[k]), k,
                 want, core._describe(x)))
     end
