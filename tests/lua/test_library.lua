@@ -69,12 +69,19 @@ do
   for path in list:lines() do
     n = n + 1
     local code = T.readfile(path):gsub("%-%-%[(=*)%[.-%]%1%]", ""):gsub("%-%-[^\n]*", "")
+    -- the one os.exit: study.finish's when nothing catches errors.QUIT (a
+    -- stock lua5.4 running a study; tests/install.t runs that)
+    code = code:gsub("if errors%.quit_catchers == 0 then os%.exit%(errors%.QUIT%.status, true%) end", "")
     for _, bad in ipairs{"os.exit", "stty"} do
       if code:find(bad, 1, true) then found[#found + 1] = path .. ": " .. bad end
     end
   end
   list:close()
   T.ok(n >= 7 and #found == 0, "the library never calls os.exit nor runs stty", table.concat(found, "\n"))
+  local errors, study = require "railvib.errors", require "railvib.study"
+  T.ok(errors.quit_catchers >= 1, "the program catches errors.QUIT (rvl_open counts it)")
+  local ok, e = pcall(study.finish, 3)
+  T.ok(not ok and rawequal(e, errors.QUIT) and e.status == 3, "study.finish raises it, with the status")
 end
 
 ---------------------------------------------------------------- study.args does not exit
