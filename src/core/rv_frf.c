@@ -14,12 +14,17 @@
 #include "rv_bush.h"
 
 /* kr: the bushed rods' dynamic stiffness at omega (rv_bush.h), or NULL for
-** a model with none. */
-static double complex D(const rv_model *m, double omega, const double complex *kr, int i,
-                        int j) {
+** a model with none.  A rod's a a^T is mostly zeros (a rod acts on its
+** bogie's pitch and the carbody's pitch and modes): those terms are
+** skipped, and a_i a_j first keeps D exactly symmetric. */
+static inline double complex D(const rv_model *m, double omega, const double complex *kr, int i,
+                               int j) {
   double complex d = m->K[i][j] + I * omega * m->C[i][j];
   if (i == j) d -= omega * omega * m->M[i];
-  for (int k = 0; kr && k < m->nbush; k++) d += kr[k] * m->rod[k][i] * m->rod[k][j];
+  for (int k = 0; kr && k < m->nbush; k++) {
+    double aa = m->rod[k][i] * m->rod[k][j];
+    if (aa != 0) d += kr[k] * aa;
+  }
   return d;
 }
 
@@ -131,30 +136,34 @@ typedef struct schur {
 
 #define NSAT (4 + RV_NEQ_MAX)     /* the bogies' coordinates, then the items' */
 
+/* D is symmetric (K and C are, M is diagonal, a bushed rod adds kr a a^T),
+** so S is: its upper triangle, mirrored.  G = Dcb Dbb^-1 is formed once for
+** S and for r.  The cancellation measure reads Dcb and Dbb^-1 themselves,
+** so that its bound does not depend on how the products are grouped. */
 static int reduce(const rv_model *m, double omega, schur *z) {
-  double complex db[NSAT], inv_db[NSAT], Dcb[RV_NCB_MAX][NSAT], alpha[2];
+  double complex inv_db[NSAT], Dcb[RV_NCB_MAX][NSAT], G[RV_NCB_MAX][NSAT];
   int bog[NSAT] = {RV_ZB1(m), RV_THB1(m), RV_ZB2(m), RV_THB2(m)}, nc = z->nc;
   const int ns = 4 + m->neq;
   double complex krv[2], *kr = m->nbush ? krv : NULL;
-  double ab1 = m->bg[0].ab, ab2 = m->bg[1].ab;
-  /* unit displacement of wheelset j acts on bogie rows with a_j */
-  const double aj[4][4] = {{1, ab1, 0, 0}, {1, -ab1, 0, 0}, {0, 0, 1, ab2}, {0, 0, 1, -ab2}};
   z->terms = z->smax = 0;
   for (int j = 0; j < m->neq; j++) bog[4 + j] = RV_ZE(m, j);
   if (kr) rv_bush_dyn(m, omega, kr);
   for (int b = 0; b < ns; b++) {
-    db[b] = D(m, omega, kr, bog[b], bog[b]);
-    if (db[b] == 0) return -1;
-    inv_db[b] = 1 / db[b];          /* complex division is costly: once each */
+    double complex db = D(m, omega, kr, bog[b], bog[b]);
+    if (db == 0) return -1;
+    inv_db[b] = 1 / db;             /* complex division is costly: once each */
     /* |db|^2 past the range of double makes the limited-range quotient 0 */
     if (inv_db[b] == 0) return 1;
-    for (int i = 0; i < nc; i++) Dcb[i][b] = D(m, omega, kr, i, bog[b]);
+    for (int i = 0; i < nc; i++) {
+      Dcb[i][b] = D(m, omega, kr, i, bog[b]);
+      G[i][b] = Dcb[i][b] * inv_db[b];
+    }
   }
   for (int i = 0; i < nc; i++)
-    for (int j = 0; j < nc; j++) {
+    for (int j = i; j < nc; j++) {
       double complex s = D(m, omega, kr, i, j);
-      for (int b = 0; b < ns; b++) s -= Dcb[i][b] * Dcb[j][b] * inv_db[b];
-      z->S[i][j] = s;
+      for (int b = 0; b < ns; b++) s -= G[i][b] * Dcb[j][b];
+      z->S[i][j] = z->S[j][i] = s;
     }
   /* The cancellation is measured on the diagonal (D is symmetric with a
   ** semi-definite stiffness and damping and a diagonal mass, so its
@@ -171,14 +180,17 @@ static int reduce(const rv_model *m, double omega, schur *z) {
       if (si > z->smax) z->smax = si;
     }
   }
-  alpha[0] = rv_model_alpha(m, 0, omega);
-  alpha[1] = rv_model_alpha(m, 1, omega);
-  for (int i = 0; i < nc; i++)
-    for (int w = 0; w < 4; w++) {
-      double complex s = 0;
-      for (int b = 0; b < 4; b++) s -= Dcb[i][b] * alpha[w / 2] * aj[w][b] * inv_db[b];
-      z->r[i][w] = s;
+  /* wheelset 2g (2g + 1) of bogie g displaces that bogie's bounce row by
+  ** alpha and its pitch row by +ab alpha (-ab alpha), and no other row */
+  for (int g = 0; g < 2; g++) {
+    double complex alpha = rv_model_alpha(m, g, omega);
+    double ab = m->bg[g].ab;
+    for (int i = 0; i < nc; i++) {
+      double complex u = G[i][2 * g], v = ab * G[i][2 * g + 1];
+      z->r[i][2 * g] = -alpha * (u + v);
+      z->r[i][2 * g + 1] = -alpha * (u - v);
     }
+  }
   return 0;
 }
 
@@ -187,9 +199,10 @@ static int reduce(const rv_model *m, double omega, schur *z) {
 ** the whole band.  Returns 1 to fall back to the LU, -1 if singular. */
 static int solve3(const schur *z, double complex *Qc) {
   const double complex (*S)[RV_NCB_MAX] = z->S;
-  double complex c00 = S[1][1] * S[2][2] - S[1][2] * S[2][1];
-  double complex c01 = S[1][2] * S[2][0] - S[1][0] * S[2][2];
-  double complex c02 = S[1][0] * S[2][1] - S[1][1] * S[2][0];
+  /* S is symmetric (reduce), and so is its adjugate A: six cofactors */
+  double complex c00 = S[1][1] * S[2][2] - S[1][2] * S[1][2];
+  double complex c01 = S[1][2] * S[0][2] - S[0][1] * S[2][2];
+  double complex c02 = S[0][1] * S[1][2] - S[1][1] * S[0][2];
   double complex p0 = S[0][0] * c00, p1 = S[0][1] * c01, p2 = S[0][2] * c02;
   double complex det = p0 + p1 + p2, inv;
   double complex A[3][3];
@@ -202,14 +215,11 @@ static int solve3(const schur *z, double complex *Qc) {
   inv = 1 / det;
   if (inv == 0) return 1;
   A[0][0] = c00;
-  A[0][1] = S[0][2] * S[2][1] - S[0][1] * S[2][2];
-  A[0][2] = S[0][1] * S[1][2] - S[0][2] * S[1][1];
-  A[1][0] = c01;
-  A[1][1] = S[0][0] * S[2][2] - S[0][2] * S[2][0];
-  A[1][2] = S[0][2] * S[1][0] - S[0][0] * S[1][2];
-  A[2][0] = c02;
-  A[2][1] = S[0][1] * S[2][0] - S[0][0] * S[2][1];
-  A[2][2] = S[0][0] * S[1][1] - S[0][1] * S[1][0];
+  A[0][1] = A[1][0] = c01;
+  A[0][2] = A[2][0] = c02;
+  A[1][1] = S[0][0] * S[2][2] - S[0][2] * S[0][2];
+  A[1][2] = A[2][1] = S[0][2] * S[0][1] - S[0][0] * S[1][2];
+  A[2][2] = S[0][0] * S[1][1] - S[0][1] * S[0][1];
   for (int w = 0; w < 4; w++)
     for (int i = 0; i < 3; i++) {
       double complex q = Qc[w * 3 + i] =

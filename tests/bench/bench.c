@@ -251,6 +251,25 @@ static void solve_structured(void *ud) {
   c->sink += creal(Qc[0]);
 }
 
+/* The structured solve on the general vehicle (its items are eliminated
+** beside the bogies, its bushes' dynamic stiffness enters D) and with
+** three bending modes (S is 5x5: GSL's LU of it), beside the paper's. */
+static void bench_solve_general(ctx *paper, double tpaper) {
+  ctx c = *paper;
+  double t;
+  general_params(&c.p);
+  rv_model_build(&c.m, &c.p, NULL);
+  t = timeit(solve_structured, &c, 20000);
+  printf("  the same, general vehicle (bogies, 2 items, bushes): %6.3f us  (%.2fx the paper's)\n",
+         t * 1e6, t / tpaper);
+  c.p.bending = 3;
+  rv_model_build(&c.m, &c.p, NULL);
+  t = timeit(solve_structured, &c, 20000);
+  printf("  the same, general vehicle, 3 bending modes:        %8.3f us  (%.2fx the paper's)\n",
+         t * 1e6, t / tpaper);
+  paper->sink += c.sink;
+}
+
 static void modes(void *ud) {
   ctx *c = ud;
   rv_modes ms;
@@ -419,6 +438,7 @@ int main(int argc, char **argv) {
   printf("one frequency, 7x7 complex LU (GSL), 1 input:       %8.3f us\n", tl * 1e6);
   printf("one frequency, structured solve, all 4 wheelsets:   %8.3f us  (%.1fx faster, 4x the work)\n",
          ts * 1e6, tl / ts);
+  bench_solve_general(&c, ts);
   t = timeit(modes, &c, 200);
   printf("modes (14x14 eigenproblem + undamped):              %8.1f us\n", t * 1e6);
   t = timeit(spectrum, &c, 20);

@@ -3,32 +3,65 @@
 */
 #include "test.h"
 
+/* The structured solve of all four wheelsets, delayed and summed, against
+** the whole system's LU over the band. */
+static void agrees_with_lu(const rv_model *m) {
+  rv_error e;
+  for (double f = 0.05; f < 60; f *= 1.07) {
+    double w = W(f), V = 160 / 3.6, tau[4];
+    double complex Q[RV_NDOF_MAX], Qc[4 * RV_NCB_MAX];
+    int nc = RV_NCB(m);
+    assert_int_equal(rv_frf_solve(m, w, V, Q, &e), RV_OK);
+    assert_int_equal(rv_frf_wheels(m, w, Qc, &e), RV_OK);
+    rv_model_delays(m, V, tau);
+    for (int i = 0; i < nc; i++) {
+      double complex s = 0;
+      double scale = 0;
+      for (int j = 0; j < 4; j++) {
+        s += Qc[j * nc + i] * cexp(I * w * tau[j]);
+        scale += cabs(Qc[j * nc + i]);
+      }
+      assert_near(cabs(s - Q[i]), 0, 1e-10 * scale + 1e-300);
+    }
+  }
+}
+
 /* for every number of bending modes: the adjugate (one) and the small LU
 ** (none, several) against the whole system's LU */
 static void structured_solve_agrees_with_lu(void **state) {
   rv_model m;
-  rv_error e;
   (void)state;
   for (int nb = 0; nb <= RV_NBEND_MAX; nb++)
     for (int c = 0; c < RV_NCASES; c++) {
       ref_model_n(&m, (rv_case)c, 15e6, nb);
-      for (double f = 0.05; f < 60; f *= 1.07) {
-        double w = W(f), V = 160 / 3.6, tau[4];
-        double complex Q[RV_NDOF_MAX], Qc[4 * RV_NCB_MAX];
-        int nc = RV_NCB(&m);
-        assert_int_equal(rv_frf_solve(&m, w, V, Q, &e), RV_OK);
-        assert_int_equal(rv_frf_wheels(&m, w, Qc, &e), RV_OK);
-        rv_model_delays(&m, V, tau);
-        for (int i = 0; i < nc; i++) {
-          double complex s = 0;
-          double scale = 0;
-          for (int j = 0; j < 4; j++) {
-            s += Qc[j * nc + i] * cexp(I * w * tau[j]);
-            scale += cabs(Qc[j * nc + i]);
-          }
-          assert_near(cabs(s - Q[i]), 0, 1e-10 * scale + 1e-300);
-        }
-      }
+      agrees_with_lu(&m);
+    }
+}
+
+/* The same for the general vehicle (railvib-model(7), GENERAL VEHICLE):
+** bogies that differ (wheelbase too), items beside the bogies in the
+** eliminated coordinates, bushed rods in D (damped: first order; undamped:
+** their series spring in K; none: no rod). */
+static void general_structured_solve_agrees_with_lu(void **state) {
+  rv_model m;
+  rv_params p;
+  rv_error e;
+  (void)state;
+  for (int nb = 0; nb <= RV_NBEND_MAX; nb++)
+    for (int c = 0; c < RV_NCASES; c++) {
+      rv_params_default(&p);
+      p.rodcase = (rv_case)c;
+      p.bending = nb;
+      p.mb2 = 3650; p.ac2 = 8.7; p.ab2 = 1.4; p.kps2 = 1.3e6; p.cps2 = 15e3;
+      p.ktr2 = 15e6; p.ctr2 = 30e3; p.hb2 = 0.3;
+      p.eq[0] = (rv_equip){13.2, 2500, 2500 * pow(W(8), 2), 2.5e4};
+      p.eq[1] = (rv_equip){5, 800, 2e6, 1e4};
+      p.kbush = 2e7;
+      p.kbush2 = 5e7;
+      assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+      assert_true(m.general && m.neq == 2);
+      assert_int_equal(m.nbush, c == RV_CASE_DAMPED ? 2 : 0);
+      agrees_with_lu(&m);
     }
 }
 
@@ -126,6 +159,7 @@ static void track_spectrum(void **state) {
 
 static const struct CMUnitTest tests[] = {
   cmocka_unit_test(structured_solve_agrees_with_lu),
+  cmocka_unit_test(general_structured_solve_agrees_with_lu),
   cmocka_unit_test(static_limit_is_the_track),
   cmocka_unit_test(acceleration_vanishes_at_zero_frequency),
   cmocka_unit_test(point_frf_combines_the_carbody_coordinates),
