@@ -39,19 +39,24 @@ double complex rv_filter_hab(double omega) {
   return rv_filter_ha(omega) * rv_filter_hb(omega);
 }
 
-static double abs2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
+/* |quad(i omega)|^2 in real arithmetic: (w0^2 - omega^2)^2 + (w0/Q omega)^2,
+** each term rounded as the complex form rounds it. */
+static double quad2(double omega, double f, double Q) {
+  double w = 2 * RV_PI * f, re = -(omega * omega) + w * w, im = w / Q * omega;
+  return re * re + im * im;
+}
 
 /* The quadrature grid needs only the squared magnitude: a ratio of squared
-** magnitudes of the factors, so no complex division at each node. */
+** magnitudes of the factors, each in real arithmetic at s = i omega, so no
+** complex product or division at each node (the grid's building calls this
+** a few thousand times). */
 double rv_filter_hab2(double omega) {
   const rv_wparams *p = P;
-  double complex s = I * omega;
-  double w2 = 2 * RV_PI * p->f2,
+  double w2 = 2 * RV_PI * p->f2, a3 = 2 * RV_PI * p->f3, o2 = omega * omega,
          g = 2 * RV_PI * klow(p) * p->f4 * p->f4 * p->f6 * p->f6 / (p->f3 * p->f5 * p->f5);
-  double num = abs2(s * s) * w2 * w2 * w2 * w2 * abs2(s + 2 * RV_PI * p->f3) *
-               abs2(quad(s, p->f5, p->Q5)) * g * g;
-  double den = abs2(quad(s, p->f1, p->Q1)) * abs2(quad(s, p->f2, p->Q1)) *
-               abs2(quad(s, p->f4, p->Q4)) * abs2(quad(s, p->f6, p->Q6));
+  double num = o2 * o2 * w2 * w2 * w2 * w2 * (a3 * a3 + o2) * quad2(omega, p->f5, p->Q5) * g * g;
+  double den = quad2(omega, p->f1, p->Q1) * quad2(omega, p->f2, p->Q1) *
+               quad2(omega, p->f4, p->Q4) * quad2(omega, p->f6, p->Q6);
   return num / den;
 }
 

@@ -19,7 +19,7 @@
 ** skipped, and a_i a_j first keeps D exactly symmetric. */
 static inline double complex D(const rv_model *m, double omega, const double complex *kr, int i,
                                int j) {
-  double complex d = m->K[i][j] + I * omega * m->C[i][j];
+  double complex d = CMPLX(m->K[i][j], omega * m->C[i][j]);
   if (i == j) d -= omega * omega * m->M[i];
   for (int k = 0; kr && k < m->nbush; k++) {
     double aa = m->rod[k][i] * m->rod[k][j];
