@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_complex.h>
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
@@ -230,13 +231,15 @@ static int solve3(const schur *z, double complex *Qc) {
 }
 
 /* Any other size (no bending mode, or several) by GSL's LU of S, after
-** the same check of S's cancellation (the pivoting spreads none further). */
+** the same check of S's cancellation (the pivoting spreads none further).
+** The four right-hand sides go through the triangular factors together (a
+** vector at a time, those solves were two thirds of the time); a zero
+** pivot makes a result not finite, and that falls back. */
 static int solve_lu(const schur *z, double complex *Qc) {
-  double a[2 * RV_NCB_MAX * RV_NCB_MAX], b[2 * RV_NCB_MAX], x[2 * RV_NCB_MAX];
+  double a[2 * RV_NCB_MAX * RV_NCB_MAX], b[2 * RV_NCB_MAX * 4];
   size_t nc = (size_t)z->nc, perm_data[RV_NCB_MAX];
   gsl_matrix_complex_view A = gsl_matrix_complex_view_array(a, nc, nc);
-  gsl_vector_complex_view bv = gsl_vector_complex_view_array(b, nc);
-  gsl_vector_complex_view xv = gsl_vector_complex_view_array(x, nc);
+  gsl_matrix_complex_view B = gsl_matrix_complex_view_array(b, nc, 4);
   gsl_permutation perm = {nc, perm_data};
   int signum;
   if (!(DBL_EPSILON * (z->terms + z->smax) <= LOSS_MAX * z->smax)) return 1;
@@ -247,15 +250,22 @@ static int solve_lu(const schur *z, double complex *Qc) {
     }
   rv_gsl_quiet();
   if (gsl_linalg_complex_LU_decomp(&A.matrix, &perm, &signum) != GSL_SUCCESS) return 1;
-  for (int w = 0; w < 4; w++) {
-    for (int i = 0; i < z->nc; i++) { b[2 * i] = creal(z->r[i][w]); b[2 * i + 1] = cimag(z->r[i][w]); }
-    if (gsl_linalg_complex_LU_solve(&A.matrix, &perm, &bv.vector, &xv.vector) != GSL_SUCCESS)
-      return 1;
+  for (int i = 0; i < z->nc; i++)          /* row i of P r, as LU_solve permutes */
+    for (int w = 0; w < 4; w++) {
+      double complex y = z->r[perm_data[i]][w];
+      b[2 * (4 * i + w)] = creal(y);
+      b[2 * (4 * i + w) + 1] = cimag(y);
+    }
+  if (gsl_blas_ztrsm(CblasLeft, CblasLower, CblasNoTrans, CblasUnit, GSL_COMPLEX_ONE,
+                     &A.matrix, &B.matrix) != GSL_SUCCESS ||
+      gsl_blas_ztrsm(CblasLeft, CblasUpper, CblasNoTrans, CblasNonUnit, GSL_COMPLEX_ONE,
+                     &A.matrix, &B.matrix) != GSL_SUCCESS)
+    return 1;
+  for (int w = 0; w < 4; w++)
     for (int i = 0; i < z->nc; i++) {
-      double complex q = Qc[w * z->nc + i] = x[2 * i] + I * x[2 * i + 1];
+      double complex q = Qc[w * z->nc + i] = b[2 * (4 * i + w)] + I * b[2 * (4 * i + w) + 1];
       if (!rv_finite(creal(q)) || !rv_finite(cimag(q))) return 1;
     }
-  }
   return 0;
 }
 
