@@ -4,6 +4,7 @@
 ** operation, in processor time of one thread.  Speed claims in the docs
 ** come from here, never from tests.
 */
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -394,6 +395,15 @@ static int fig15_alone(ctx *c, const char *track, int n) {
 int main(int argc, char **argv) {
   ctx c;
   double t, tl, ts;
+  /* A grid built and freed in a loop in this small process leaves the
+  ** heap's top free, and glibc hands pages past 128 kB back to the kernel
+  ** at each free (the general vehicle's grid crosses that; the paper's
+  ** just stays under it): the next build then pays page faults, 4x its
+  ** arithmetic on this virtual machine.  The program's heap holds Lua's
+  ** objects above, so it keeps them (tests/bench/design.lua measures the
+  ** same from Lua); the bench keeps them too, to time railvib's work. */
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   memset(&c, 0, sizeof c);
   rv_params_default(&c.p);
   rv_model_build(&c.m, &c.p, NULL);

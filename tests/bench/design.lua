@@ -19,3 +19,21 @@ t = clock(function()
 end, 1)
 print(string.format("montecarlo, %d vehicles x 5 speeds, mean NMV:          %8.2f s (%.2f ms a vehicle)",
                     n, t, t / n * 1e3))
+
+-- A response from a changed parameter (a new grid each time) from Lua, the
+-- paper's vehicle beside a general one (bogies that differ, two items,
+-- bushed rods: railvib-model(7), GENERAL VEHICLE).
+local function fresh(w)
+  return clock(function()
+    for i = 1, 200 do
+      w.kss = 0.6e6 * (1 + 1e-4 * i)
+      w:nmv{speed = 200, at = "middle"}
+    end
+  end, 5) / 200
+end
+local g = vehicle{mb = {3200, 3650}, ac = {9.5, 8.7}, ab = {1.25, 1.4}, kps = {1.2e6, 1.3e6},
+                  ktr = {20e6, 15e6}, kbush = {2e7, 5e7},
+                  equipment = {{x = 13.2, m = 2500, f = 8, zeta = 0.1}, {x = 5, m = 800, k = 2e6, c = 1e4}}}
+local tp, tg = fresh(vehicle{ktr = 20e6}), fresh(g)
+print(string.format("NMV from a changed parameter: paper's %6.1f us, general %6.1f us (%.2fx)",
+                    tp * 1e6, tg * 1e6, tg / tp))
