@@ -78,7 +78,7 @@ do
   end
   list:close()
   T.ok(n >= 7 and #found == 0, "the library never calls os.exit nor runs stty", table.concat(found, "\n"))
-  local errors, study = require "railvib.errors", require "railvib.study"
+  local errors = require "railvib.errors"
   T.ok(errors.quit_catchers >= 1, "the program catches errors.QUIT (rvl_open counts it)")
   local ok, e = pcall(study.finish, 3)
   T.ok(not ok and rawequal(e, errors.QUIT) and e.status == 3, "study.finish raises it, with the status")
