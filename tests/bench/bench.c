@@ -4,6 +4,7 @@
 ** operation, in processor time of one thread.  Speed claims in the docs
 ** come from here, never from tests.
 */
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -246,6 +247,25 @@ static void solve_structured(void *ud) {
   c->sink += creal(Qc[0]);
 }
 
+/* The structured solve on the general vehicle (its items are eliminated
+** beside the bogies, its bushes' dynamic stiffness enters D) and with
+** three bending modes (S is 5x5: GSL's LU of it), beside the paper's. */
+static void bench_solve_general(ctx *paper, double tpaper) {
+  ctx c = *paper;
+  double t;
+  general_params(&c.p);
+  rv_model_build(&c.m, &c.p, NULL);
+  t = timeit(solve_structured, &c, 20000);
+  printf("  the same, general vehicle (bogies, 2 items, bushes): %6.3f us  (%.2fx the paper's)\n",
+         t * 1e6, t / tpaper);
+  c.p.bending = 3;
+  rv_model_build(&c.m, &c.p, NULL);
+  t = timeit(solve_structured, &c, 20000);
+  printf("  the same, general vehicle, 3 bending modes:        %8.3f us  (%.2fx the paper's)\n",
+         t * 1e6, t / tpaper);
+  paper->sink += c.sink;
+}
+
 static void modes(void *ud) {
   ctx *c = ud;
   rv_modes ms;
@@ -375,6 +395,15 @@ static int fig15_alone(ctx *c, const char *track, int n) {
 int main(int argc, char **argv) {
   ctx c;
   double t, tl, ts;
+  /* A grid built and freed in a loop in this small process leaves the
+  ** heap's top free, and glibc hands pages past 128 kB back to the kernel
+  ** at each free (the general vehicle's grid crosses that; the paper's
+  ** just stays under it): the next build then pays page faults, 4x its
+  ** arithmetic on this virtual machine.  The program's heap holds Lua's
+  ** objects above, so it keeps them (tests/bench/design.lua measures the
+  ** same from Lua); the bench keeps them too, to time railvib's work. */
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   memset(&c, 0, sizeof c);
   rv_params_default(&c.p);
   rv_model_build(&c.m, &c.p, NULL);
@@ -414,6 +443,7 @@ int main(int argc, char **argv) {
   printf("one frequency, 7x7 complex LU (GSL), 1 input:       %8.3f us\n", tl * 1e6);
   printf("one frequency, structured solve, all 4 wheelsets:   %8.3f us  (%.1fx faster, 4x the work)\n",
          ts * 1e6, tl / ts);
+  bench_solve_general(&c, ts);
   t = timeit(modes, &c, 200);
   printf("modes (14x14 eigenproblem + undamped):              %8.1f us\n", t * 1e6);
   t = timeit(spectrum, &c, 20);
