@@ -40,9 +40,6 @@
 /* A mode whose damping ratio is below 1e-12 is undamped for the grid: its
 ** half-power width is below the panels' rounding. */
 #define UNDAMPED_ZETA 1e-12
-/* Modes with less than this share of kinetic energy in the carbody do not
-** reach it (a bogie pitch with no rod has 0 up to rounding). */
-#define BODY_SHARE 1e-12
 /* A too-narrow resonance is "lightly damped" below this damping ratio;
 ** above it, it is narrow because its frequency is very low. */
 #define LIGHT_ZETA 0.1
@@ -137,10 +134,16 @@ static void add_pole(rv_prep *pp, poles *pl, double complex s, double *sharpest)
   }
 }
 
-/* The poles from the full modes, which know each one's share of the
-** carbody's energy: for an undamped pole in the band, which is an error
-** only if it reaches the carbody (and then names it), and for an
-** eigenproblem rv_poles_body could not solve (whose message they give). */
+/* Whether pole s is an undamped resonance inside the band. */
+static int undamped_in_band(const rv_prep *pp, double complex s) {
+  double w = cimag(s);
+  return fabs(creal(s)) <= UNDAMPED_ZETA * w && w >= pp->wa && w <= pp->wb;
+}
+
+/* The poles from the full modes, which name them: for an undamped pole in
+** the band (the error names its mode and the dampings that are 0), and
+** for an eigenproblem rv_poles_body could not solve (whose message they
+** give, naming the coordinates). */
 static rv_status poles_from_modes(rv_prep *pp, poles *pl, double *sharpest, rv_error *e) {
   rv_modes ms;
   rv_status st;
@@ -148,11 +151,10 @@ static rv_status poles_from_modes(rv_prep *pp, poles *pl, double *sharpest, rv_e
   pl->n = 0;
   for (int k = 0; k < ms.n && pl->n + 3 <= MAXPOLES; k++) {
     const rv_mode *md = &ms.mode[k];
-    double w = cimag(md->s), re = fabs(creal(md->s)), body = 0;
+    double w = cimag(md->s), body = 0;
     for (int i = 0; i < RV_NCB(&pp->m); i++) body += md->energy[i];
-    if (!(w > 0) || body < BODY_SHARE) continue;
-    if (re <= UNDAMPED_ZETA * w && w >= pp->wa && w <= pp->wb)
-      return undamped_mode(&pp->m, md, e);
+    if (!(w > 0) || body < RV_POLES_BODY_SHARE) continue;
+    if (undamped_in_band(pp, md->s)) return undamped_mode(&pp->m, md, e);
     add_pole(pp, pl, md->s, sharpest);
   }
   return RV_OK;
@@ -166,8 +168,7 @@ static rv_status find_poles(rv_prep *pp, poles *pl, rv_error *e) {
   pp->sharp_s = 0;
   pl->n = 0;
   for (int k = 0; st == RV_OK && k < n && pl->n + 3 <= MAXPOLES; k++) {
-    double w = cimag(s[k]);
-    if (fabs(creal(s[k])) <= UNDAMPED_ZETA * w && w >= pp->wa && w <= pp->wb) st = RV_ENUMERIC;
+    if (undamped_in_band(pp, s[k])) st = RV_ENUMERIC;
     else add_pole(pp, pl, s[k], &sharpest);
   }
   if (st != RV_OK) {
@@ -241,7 +242,7 @@ static rv_status build_panels(rv_prep *pp, rv_error *e) {
   double h = (pp->wb - pp->wa) / NBASE;
   const rv_habtree *ht;
   if ((st = find_poles(pp, &pl, e)) != RV_OK) return st;
-  ht = rv_habtree_get(pp->wa, pp->wb, NBASE, &pp->fl);
+  ht = rv_habtree_get(pp->wa, pp->wb, NBASE, MAXDEPTH, &pp->fl);
   pp->r0 = 0.5 * h;
   for (int k = 0; k < MAXCLASS; k++) pp->rk[k] = ldexp(pp->r0, -k);
   for (int b = 0; b < NBASE; b++)

@@ -14,12 +14,11 @@
 #include "rv_habtree.h"
 #include "rv_comfort.h"
 
-#define MAXLEAVES 512     /* the reference band needs a few dozen */
-#define MAXD 40           /* deeper than any smooth filter asks for */
+#define MAXLEAVES 512     /* 0-500 Hz needs 15 */
 
 struct rv_habtree {
   double wa, wb;
-  int nbase, n;           /* n = 0: not kept */
+  int nbase, maxdepth, n;   /* n = 0: not kept */
   double a[MAXLEAVES];    /* the leaves' lower bounds, ascending */
   unsigned char d[MAXLEAVES];
 };
@@ -40,7 +39,7 @@ static int resolved(const rv_filon *fl, double a, double h) {
 /* The leaves below panel [a, a + h] at depth d into t; 0 if too many. */
 static int leaves(rv_habtree *t, const rv_filon *fl, double a, double h, int d) {
   if (!resolved(fl, a, h))
-    return d < MAXD && leaves(t, fl, a, 0.5 * h, d + 1) &&
+    return d < t->maxdepth && leaves(t, fl, a, 0.5 * h, d + 1) &&
            leaves(t, fl, a + 0.5 * h, 0.5 * h, d + 1);
   if (t->n == MAXLEAVES) return 0;
   t->a[t->n] = a;
@@ -48,11 +47,13 @@ static int leaves(rv_habtree *t, const rv_filon *fl, double a, double h, int d) 
   return 1;
 }
 
-const rv_habtree *rv_habtree_get(double wa, double wb, int nbase, const rv_filon *fl) {
+const rv_habtree *rv_habtree_get(double wa, double wb, int nbase, int maxdepth,
+                                 const rv_filon *fl) {
   rv_habtree *t = &kept;
   double h = (wb - wa) / nbase;
-  if (t->n > 0 && t->wa == wa && t->wb == wb && t->nbase == nbase) return t;
-  t->wa = wa; t->wb = wb; t->nbase = nbase; t->n = 0;
+  if (t->n > 0 && t->wa == wa && t->wb == wb && t->nbase == nbase && t->maxdepth == maxdepth)
+    return t;
+  t->wa = wa; t->wb = wb; t->nbase = nbase; t->maxdepth = maxdepth; t->n = 0;
   for (int b = 0; b < nbase; b++)
     if (!leaves(t, fl, wa + b * h, h, 0)) {
       t->n = 0;

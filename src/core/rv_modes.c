@@ -14,10 +14,6 @@
 #define N (m->n)
 #define N2 (2 * m->n)
 
-/* An eigenvalue whose imaginary part is below 1e-9 of its modulus is real
-** (an overdamped root): rounding leaves a real root's imaginary part near
-** 1e-16 of |s| (times the eigenproblem's conditioning), far below this. */
-#define REAL_TOL 1e-9
 /* Two eigenvalues within 1e-8 of each other (relative) are one, repeated:
 ** the bogies' pitch without a rod, equal in exact arithmetic, come out
 ** 1e-15 apart; the reference vehicle's nearest distinct pair (the bogies'
@@ -280,8 +276,8 @@ rv_status rv_modes_compute(const rv_model *m, rv_modes *out, rv_error *e) {
     double complex s = GSL_REAL(z) + I * GSL_IMAG(z);
     /* one of each complex pair; real (overdamped) roots one each, but a
     ** bush node's own relaxation, which moves no mass */
-    if (cimag(s) < -REAL_TOL * cabs(s)) continue;
-    if (fabs(cimag(s)) <= REAL_TOL * cabs(s)) s = creal(s);
+    if (cimag(s) < -RV_REAL_TOL * cabs(s)) continue;
+    if (fabs(cimag(s)) <= RV_REAL_TOL * cabs(s)) s = creal(s);
     if (cimag(s) == 0 && node_root(m, evec, k)) continue;
     if (out->n >= N2) break;
     fill_mode(m, out, &out->mode[out->n++], s,

@@ -398,8 +398,8 @@ int main(int argc, char **argv) {
   /* A grid built and freed in a loop in this small process leaves the
   ** heap's top free, and glibc hands pages past 128 kB back to the kernel
   ** at each free (the general vehicle's grid crosses that; the paper's
-  ** just stays under it): the next build then pays page faults, 4x its
-  ** arithmetic on this virtual machine.  The program's heap holds Lua's
+  ** just stays under it): the next build then pays page faults, 3.6x the
+  ** time in all on this virtual machine.  The program's heap holds Lua's
   ** objects above, so it keeps them (tests/bench/design.lua measures the
   ** same from Lua); the bench keeps them too, to time railvib's work. */
   mallopt(M_TRIM_THRESHOLD, 64 << 20);

@@ -55,6 +55,48 @@ static void poles_are_the_body_modes(void **state) {
   same_as_modes(&p, "general vehicle");
   p.rodcase = RV_CASE_NONE;
   same_as_modes(&p, "general vehicle, no rod");
+  /* a rigid carbody with a rod: the bogies' out-of-phase pitch leaves it
+  ** still (share 3e-25), coupled as it is */
+  rv_params_default(&p);
+  p.bending = 0;
+  same_as_modes(&p, "rigid carbody, damped rod");
+  p.rodcase = RV_CASE_UNDAMPED;
+  same_as_modes(&p, "rigid carbody, undamped rod");
+  /* two like items at one place: moving against each other, they leave
+  ** the carbody still */
+  rv_params_default(&p);
+  p.eq[0] = p.eq[1] = (rv_equip){10, 500, 4935, 1e-8};
+  same_as_modes(&p, "two like items at one place");
+}
+
+/* Two like items at one place are one item of both masses, springs and
+** dampers to the carbody: their mode against each other (undamped here,
+** and narrow as the band's rounding) shapes no panel. */
+static void like_items_are_one(void **state) {
+  rv_params p;
+  rv_model m;
+  rv_prep *pp;
+  rv_error e;
+  rv_track t = rv_track_good();
+  double x = 13.2, r2, n2, r1, n1;
+  size_t nodes2;
+  (void)state;
+  rv_params_default(&p);
+  p.eq[0] = p.eq[1] = (rv_equip){10, 500, 4935, 1e-8};
+  assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+  assert_int_equal(rv_prep_new(&pp, &m, 0, 500, 0, &e), RV_OK);
+  assert_int_equal(rv_prep_eval(pp, 200, &t, 1, &x, &r2, &n2, &e), RV_OK);
+  nodes2 = rv_prep_nodes(pp, 200);
+  rv_prep_free(pp);
+  rv_params_default(&p);
+  p.eq[0] = (rv_equip){10, 1000, 9870, 2e-8};
+  assert_int_equal(rv_model_build(&m, &p, &e), RV_OK);
+  assert_int_equal(rv_prep_new(&pp, &m, 0, 500, 0, &e), RV_OK);
+  assert_int_equal(rv_prep_eval(pp, 200, &t, 1, &x, &r1, &n1, &e), RV_OK);
+  assert_rel(r2, r1, 1e-9);
+  assert_rel(n2, n1, 1e-9);
+  assert_int_equal(nodes2, rv_prep_nodes(pp, 200));
+  rv_prep_free(pp);
 }
 
 /* Without a rod the bogies' pitch is no pole, with one it is. */
@@ -82,10 +124,10 @@ static void kept_panels_decide_as_the_test(void **state) {
   assert_int_equal(rv_filon_init(&fl), RV_OK);
   for (int k = 0; k < 2; k++) {
     double wa = band[k][0], wb = band[k][1], h0 = (wb - wa) / 8;
-    const rv_habtree *t = rv_habtree_get(wa, wb, 8, &fl);
+    const rv_habtree *t = rv_habtree_get(wa, wb, 8, 40, &fl);
     int above = 0;
     assert_non_null(t);
-    assert_ptr_equal(rv_habtree_get(wa, wb, 8, &fl), t);     /* kept */
+    assert_ptr_equal(rv_habtree_get(wa, wb, 8, 40, &fl), t);     /* kept */
     for (int b = 0; b < 8; b++)
       for (int d = 0; d <= 8; d++)
         for (int i = 0; i < 1 << d; i++) {
@@ -130,6 +172,7 @@ static void too_sharp_names_the_mode(void **state) {
 static const struct CMUnitTest tests[] = {
   cmocka_unit_test(poles_are_the_body_modes),
   cmocka_unit_test(uncoupled_pitch_is_left_out),
+  cmocka_unit_test(like_items_are_one),
   cmocka_unit_test(kept_panels_decide_as_the_test),
   cmocka_unit_test(too_sharp_names_the_mode),
 };
