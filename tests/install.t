@@ -140,9 +140,13 @@ t_finish() {
     grep -q -- '--help' "$tmp/fin.out" && ! [ -s "$tmp/fin.err" ] &&
     { stock lua5.4 "$P/share/railvib/scripts/vehicles.lua" --bogus >/dev/null 2>"$tmp/fin.err"
       [ $? -eq 2 ]; } && grep -q -- '--bogus' "$tmp/fin.err" &&
-    ! grep -q 'ended itself' "$tmp/fin.err"
+    ! grep -q 'ended itself' "$tmp/fin.err" &&
+    printf 'require("railvib").globals()\nreturn require("railvib.study").finish(3)\n' >"$tmp/fin.lua" &&
+    { stock lua5.4 fin.lua; [ $? -eq 3 ]; } &&
+    stock lua5.4 -e 'print(pcall(dofile, "fin.lua")); print("after")' >"$tmp/fin.out" &&
+    grep -q '^false' "$tmp/fin.out" && grep -q '^after$' "$tmp/fin.out"
 }
-ok 'lua5.4: a study ending itself exits with its status (--help 0, a bad option 2)' t_finish
+ok 'lua5.4: a study ending itself exits with its status (--help 0, a bad option 2); under dofile it ends alone' t_finish
 ok "lua5.4: a Ctrl-C between the binding's calls is interrupted!" t_ctrlc
 
 # C, through pkg-config: shared (the soname), static (no librailvib at run time).

@@ -80,9 +80,9 @@ function E.relay(f, ...) return E.relay_edit(nil, f, ...) end
 -- A stock lua5.4 knows nothing of it: there it prints as these words.
 E.QUIT = setmetatable({}, {__name = "railvib.quit",
                            __tostring = function() return "the script ended itself (q)" end})
--- How many callers below catch QUIT: the railvib program (rvl_open counts
--- itself), and railvib.run while it runs a script.  None under a stock
--- lua5.4 running a script: study.finish then ends the process itself.
+-- Whether the program below catches QUIT (rvl_open sets it to 1): under a
+-- stock lua5.4 nothing does, and study.finish then ends a script lua5.4
+-- was started on by itself.
 E.quit_catchers = 0
 
 function E.try(f, ...)

@@ -41,10 +41,7 @@ function M.run(file, ...)
   end
   local old = rawget(_G, "arg")
   rawset(_G, "arg", args)
-  errors.quit_catchers = errors.quit_catchers + 1
-  local res = table.pack(pcall(chunk, table.unpack(args, 1, #args)))
-  errors.quit_catchers = errors.quit_catchers - 1
-  return restore(old, res)
+  return restore(old, table.pack(pcall(chunk, table.unpack(args, 1, #args))))
 end
 
 return M

@@ -139,15 +139,34 @@ function study.args(argv, name, what, allow)
   return o
 end
 
+-- Whether the script ending is the one a stock lua5.4 was started on
+-- (lua5.4 file.lua): the outermost Lua frame is the main chunk of arg[0],
+-- or none is left when the chunk tail-called study.finish (return
+-- study.finish(status), as scripts end).  Under dofile, pcall,
+-- railvib.run, lua5.4 -i or in a coroutine something of Lua's is below it
+-- that may catch.
+local function outermost_script()
+  local _, main = coroutine.running()
+  local a, top = rawget(_G, "arg"), nil
+  if not main or type(a) ~= "table" or type(a[0]) ~= "string" then return false end
+  for level = 3, math.huge do
+    local info = debug.getinfo(level, "S")
+    if not info then break end
+    if info.what ~= "C" then top = info end
+  end
+  if top == nil then return debug.getinfo(2, "t").istailcall end
+  return top.what == "main" and top.source == "@" .. a[0]
+end
+
 -- End the script with status (q at a pause: 0; study.args' status) by
 -- raising errors.QUIT: the program ends with that status; at the prompt,
 -- under dofile or railvib.run, the script alone ends (the session and its
--- variables stay).  Under a stock lua5.4 (lua5.4 script.lua), where
--- nothing catches it, the process ends with the status, as the program
--- would: that is the one os.exit of the library.
+-- variables stay).  A stock lua5.4 started on the script knows nothing of
+-- errors.QUIT, so there the process ends with the status, as the program
+-- would: the library's one os.exit.
 function study.finish(status)
   errors.QUIT.status = status or 0
-  if errors.quit_catchers == 0 then os.exit(errors.QUIT.status, true) end
+  if errors.quit_catchers == 0 and outermost_script() then os.exit(errors.QUIT.status, true) end
   error(errors.QUIT, 0)
 end
 

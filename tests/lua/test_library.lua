@@ -71,7 +71,7 @@ do
     local code = T.readfile(path):gsub("%-%-%[(=*)%[.-%]%1%]", ""):gsub("%-%-[^\n]*", "")
     -- the one os.exit: study.finish's when nothing catches errors.QUIT (a
     -- stock lua5.4 running a study; tests/install.t runs that)
-    code = code:gsub("if errors%.quit_catchers == 0 then os%.exit%(errors%.QUIT%.status, true%) end", "")
+    code = code:gsub("if errors%.quit_catchers == 0 and outermost_script%(%)%s+then%s+os%.exit%([^\n]-%)%s+end", "")
     for _, bad in ipairs{"os.exit", "stty"} do
       if code:find(bad, 1, true) then found[#found + 1] = path .. ": " .. bad end
     end
