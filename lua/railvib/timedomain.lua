@@ -49,9 +49,10 @@ end
 
 -- Degrees of freedom of a Welch estimate of k Hann segments of nseg samples
 -- overlapping by half (Welch 1967; the window's overlap correlation from
--- the core, as p:psd's: core._welchdof, window 0 = Hann, rv_window's order).
-local HANN = 0
-local function welchdof(nseg, k) return core._welchdof(HANN, nseg, k) end
+-- the core, as p:psd's: core._welchdof).
+local function welchdof(nseg, k)
+  return core._welchdof(require("railvib.recording").WINDOWS.hann, nseg, k)
+end
 
 -- The self of a method written here, or a refusal worded as the binding's
 -- (rvl_selferror), with the call to write.

@@ -256,6 +256,7 @@ static int p_add(lua_State *L) {
   memcpy(o->data, s->data, 2 * s->n * sizeof(double));
   memcpy(events(o), events(a), a->nev * sizeof(rv_event));
   memcpy(events(o) + a->nev, events(b), b->nev * sizeof(rv_event));
+  o->cls = s->cls;                      /* a realisation with events: still the class's */
   return 1;
 }
 
@@ -455,6 +456,7 @@ static int p_window(lua_State *L) {
   memcpy(w->data, o->data + i0, (i1 - i0) * sizeof(double));
   memcpy(w->data + w->n, o->data + o->n + i0, (i1 - i0) * sizeof(double));
   w->step = o->step;
+  w->cls = o->cls;
   rvl_recording_done(L, -1);
   if (lua_getiuservalue(L, 1, UV_RAILS) == LUA_TTABLE) {   /* at 4 */
     lua_pushcfunction(L, p_window);

@@ -149,5 +149,12 @@ do
        "v:simulate on a realisation of fra4 above its limit warns", got[1])
   v:simulate{speed = 300, track = railvib.profile{x = p.x, z = p.z}}
   T.is(#got, 1, "a profile of samples has no class to warn of")
+  railvib.warnings._warned = nil
+  v:simulate{speed = 160, track = p:window{from = 10, to = 150}}
+  T.ok(#got == 2 and got[2]:find('"fra4"', 1, true), "a window of it keeps the class", got[2])
+  railvib.warnings._warned = nil
+  v:simulate{speed = 160, track = p + railvib.profile.event{shape = "cosine", length = 5,
+                                                            depth = 0.01, at = 50}}
+  T.ok(#got == 3 and got[3]:find('"fra4"', 1, true), "and so does it with an event", got[3])
   railvib.warnings.sink = default
 end
