@@ -18,6 +18,7 @@
 #include "rvl_csv.h"
 #include "rvl_opts.h"
 #include "rvl_vehicle.h"
+#include "rvl_vehview.h"
 #include "rvl_response.h"
 #include "rvl_spectrum.h"
 #include "rvl_sweep.h"
@@ -316,6 +317,7 @@ int luaopen_railvib_core(lua_State *L) {
   rvl_csv_register(L);                  /* _csvfile, _csvname: the CSV form */
   rvl_vehicle_register(L);              /* pushes the method table */
   lua_setfield(L, -2, "vehicle_methods");
+  rvl_vehview_register(L);              /* v:params, __tostring */
   rvl_response_register(L);
   rvl_spectrum_register(L);
   rvl_sweep_register(L);

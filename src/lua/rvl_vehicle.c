@@ -477,36 +477,6 @@ static int v_gc(lua_State *L) {
   return 0;
 }
 
-/* vehicle{case = "damped", ktr = 20000000}: what differs from the paper */
-static int v_tostring(lua_State *L) {
-  rvl_vehicle *v = rvl_checkself(L, 1, RVL_VEHICLE, "__tostring", "a vehicle");
-  size_t n;
-  const rv_param_info *t = rv_param_table(&n);
-  luaL_Buffer b;
-  luaL_buffinit(L, &b);
-  lua_pushfstring(L, "vehicle{case = \"%s\"", rv_case_name(v->p.rodcase));
-  luaL_addvalue(&b);
-  for (size_t i = 0; i < n; i++) {
-    double x;
-    char num[40];
-    if (t[i].kind != RV_PK_STORED) continue;
-    if (rvl_pair_fmt(num, sizeof num, &v->p, t[i].name)) {
-      lua_pushfstring(L, ", %s = %s", t[i].name, num);
-      luaL_addvalue(&b);
-      continue;
-    }
-    if (rv_param_get(&v->p, t[i].name, &x, NULL) != RV_OK || x == t[i].deflt) continue;
-    rvl_fmtexact(num, sizeof num, x);
-    lua_pushfstring(L, ", %s = %s", t[i].name, num);
-    luaL_addvalue(&b);
-  }
-  rvl_equip_addtext(L, &b, &v->p);
-  rvl_fe_addtext(L, &b, &v->p);
-  luaL_addchar(&b, '}');
-  luaL_pushresult(&b);
-  return 1;
-}
-
 /* Names for the REPL's completion: after ':' the methods; after '.' the
 ** parameters and case too. */
 static int v_complete(lua_State *L) {
@@ -541,38 +511,6 @@ static int v_complete(lua_State *L) {
   return 1;
 }
 
-/* v:params(): a list of records, and each value by name too (a pair
-** {front, rear} where the bogies differ); the rows of bending modes past
-** v.bending are left out (v.f3 still answers). */
-static int v_params(lua_State *L) {
-  rvl_vehicle *v = rvl_checkvehicle(L, 1, "params");
-  size_t n;
-  const rv_param_info *t = rv_param_table(&n);
-  lua_Integer k = 0;
-  lua_createtable(L, (int)n, (int)n + 1);
-  for (size_t i = 0; i < n; i++) {
-    double x;
-    rv_error e = {RV_OK, ""};
-    if (rv_param_mode(t[i].name) > v->p.bending) continue;    /* a mode it does not carry */
-    if (rv_param_get(&v->p, t[i].name, &x, &e) != RV_OK) rvl_coreerror(L, "params", &e);
-    rvl_pushparaminfo(L, &t[i], 2);
-    if (!rvl_pair_push(L, &v->p, t[i].name)) rvl_pushparam(L, &t[i], x);
-    lua_setfield(L, -2, "value");
-    lua_pushboolean(L, t[i].kind != RV_PK_STORED); lua_setfield(L, -2, "derived");
-    lua_rawseti(L, -2, ++k);
-    if (!rvl_pair_push(L, &v->p, t[i].name)) rvl_pushparam(L, &t[i], x);
-    lua_setfield(L, -2, t[i].name);
-  }
-  lua_pushstring(L, rv_case_name(v->p.rodcase));
-  lua_setfield(L, -2, "case");
-  rvl_equip_push(L, &v->p);
-  lua_setfield(L, -2, "equipment");
-  rvl_fe_push(L, &v->p);
-  lua_setfield(L, -2, "carbody");
-  rvl_settype(L, -1, "params");
-  return 1;
-}
-
 void rvl_vehicle_addmethods(lua_State *L, const luaL_Reg *l) {
   lua_getfield(L, LUA_REGISTRYINDEX, METHODS);
   luaL_setfuncs(L, l, 0);
@@ -582,10 +520,10 @@ void rvl_vehicle_addmethods(lua_State *L, const luaL_Reg *l) {
 void rvl_vehicle_register(lua_State *L) {
   size_t *count = lua_newuserdatauv(L, sizeof *count, 0);
   static const luaL_Reg methods[] = {
-    {"copy", v_copy}, {"set", v_set}, {"params", v_params}, {NULL, NULL}
+    {"copy", v_copy}, {"set", v_set}, {NULL, NULL}
   };
   static const luaL_Reg meta[] = {
-    {"__newindex", v_newindex}, {"__gc", v_gc}, {"__tostring", v_tostring},
+    {"__newindex", v_newindex}, {"__gc", v_gc},
     {"__complete", v_complete}, {NULL, NULL}
   };
   const char *names[MAXSET + 4], *cases[RV_NCASES + 1];
