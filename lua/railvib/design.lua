@@ -260,7 +260,8 @@ vehicle.load(path)    the vehicle of such a file (or one written by hand: any
                       of the settable parameters and case, in any order;
                       absent ones are the paper's; numbers, but case, and
                       carbody: its modes, or a carbody file's name, found
-                      beside this file: help "carbody").  The file is data: it
+                      beside this file or below it, no / first, no ..:
+                      help "carbody").  The file is data: it
                       runs with only math to read (its own), no string
                       methods, and within limits (refused past one):
                       %s.

@@ -95,12 +95,13 @@ a column a mode after the first, the rows labelled in it, in this order:
   ...                  and each mode's X(x) there
 Lines starting with # are comments; numbers are decimal (no hexadecimal,
 nan or inf).  It is read once and checked against lc: the vehicle keeps the
-modes, not the path (one a vehicle file names is found beside that file).  A
-file is refused past %d MiB, a line past %d bytes, with a control byte, and
-a device or pipe (railvib.limits.fefile_bytes, fefile_line, fe_modes,
-fe_samples); errors name the file, the line, the column and mode.  vehicle.beam_bending is a template: the beam's own first
-mode sampled at 64 points, 7e-7 from the beam's NMV (the spline's slope at
-the pivots).
+modes, not the path (one a vehicle file names is found beside that file or
+below it, never with a leading / or a ..).  A file is
+refused past %d MiB, a line past %d bytes, with a control byte, and a
+device or pipe (railvib.limits.fefile_bytes, fefile_line, fe_modes,
+fe_samples); errors name the file, the line, the column and mode.  vehicle.beam_bending is a
+template: the beam's own first mode sampled at 64 points, 7e-7 of the
+beam's NMV from it (the spline's slope at the pivots).
 
 Example:
   ref = vehicle()

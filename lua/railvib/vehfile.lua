@@ -43,14 +43,18 @@ function M.limits_text()
              L.steps, L.seconds)
 end
 
--- The shortest decimal that reads back as x (at most 17 digits: exact).
+-- The shortest decimal that reads back as x (at most 17 digits: exact),
+-- with a '.' whatever the numeric locale (os.setlocale) writes; -0 as -0.0
+-- (Lua reads -0 as the integer 0).
 local function exact(x)
+  if x == 0 and 1 / x < 0 then return "-0.0" end
   if x == math.floor(x) and math.abs(x) < 2^53 then return fmt("%d", x) end
+  local point = fmt("%.1f", 0.5):sub(2, 2)     -- the locale's decimal point
   for digits = 15, 17 do
     local s = fmt("%." .. digits .. "g", x)
-    if tonumber(s) == x then return s end
+    if point ~= "." then s = s:gsub("%" .. point, ".") end
+    if tonumber(s) == x or digits == 17 then return s end
   end
-  return fmt("%.17g", x)
 end
 M.exact = exact
 
@@ -195,6 +199,8 @@ local function load_(path)
     raise(fmt("vehicle.load: expected a file name, e.g. vehicle.load(\"my.vehicle.lua\"), got %s",
               core._describe(path)))
   end
+  local odd = core._notregular(path)           -- a FIFO would keep the load waiting
+  if odd then raise(fmt("vehicle.load: cannot read '%s': %s", core._printable(path, 200), odd)) end
   local fh, why = io.open(path, "rb")
   if not fh then raise(fmt("vehicle.load: cannot read '%s': %s", path, why)) end
   local text = fh:read(M.limits.bytes + 1)
@@ -210,8 +216,14 @@ local function load_(path)
                 want, core._describe(x)))
     end
   end
-  if type(vals.carbody) == "string" and not vals.carbody:find("^/") then   -- beside the file
-    vals.carbody = (path:match("^(.*/)") or "") .. vals.carbody
+  if type(vals.carbody) == "string" then   -- beside the file or below it, nowhere else
+    local c = vals.carbody
+    if c:find("^/") or ("/" .. c .. "/"):find("/%.%./") then
+      raise(fmt("vehicle.load: %s: parameter 'carbody': a vehicle file names a carbody file "
+                .. "beside it or in a folder below it (no '/' first, no '..'), got '%s'",
+                where(path, lines.carbody), core._printable(c, 200)))
+    end
+    vals.carbody = (path:match("^(.*/)") or "") .. c
   end
   local ok, v = pcall(core.vehicle, vals)
   if not ok then

@@ -2,6 +2,7 @@
 ** rv_fe.c -- finite-element carbody modes: their checks and their spline.
 */
 #include <math.h>
+#include <stdio.h>
 #include <gsl/gsl_interp.h>
 #include "rv_fe.h"
 #include "rv_math.h"
@@ -9,37 +10,54 @@
 /* The ends of the samples may miss 0 and lc by this share of lc. */
 #define END_TOL 1e-9
 
+/* Numbers in the messages: 12 digits, so that one past a limit by more
+** than END_TOL does not print as the limit itself. */
+#define G "%.12g"
+
 static rv_status at(rv_fe_where *w, rv_fe_field field, int k, int i) {
   w->field = field, w->mode = k, w->sample = i;
   return RV_EINVAL;
 }
 
+/* Field of mode k (1-based in the message) wrong: expected this, got x. */
 static rv_status bad(rv_error *e, int k, const char *field, const char *expect, double got) {
-  return rv_seterr(e, RV_EINVAL, "carbody: modes[%d].%s: expected %s, got %g", k + 1, field,
+  return rv_seterr(e, RV_EINVAL, "carbody: modes[%d].%s: expected %s, got " G, k + 1, field,
                    expect, got);
+}
+
+/* The same for sample i of a list of the shape ("x" or "X"). */
+static rv_status bad_sample(rv_error *e, int k, const char *list, int i, const char *expect,
+                            double got) {
+  char field[32];
+  snprintf(field, sizeof field, "shape.%s[%d]", list, i + 1);
+  return bad(e, k, field, expect, got);
 }
 
 static rv_status check_shape(double lc, const rv_femode *md, int k, rv_fe_where *w,
                              rv_error *e) {
   double big = 0;
-  if (md->ns < 4 || md->ns > RV_FE_MAXS)
-    return at(w, RV_FE_SHAPE, k, 0), rv_seterr(e, RV_EINVAL, "carbody: modes[%d].shape: expected 4 to %d samples, got %d",
+  char rear[48];
+  int last = md->ns - 1;
+  if (md->ns < 4 || md->ns > RV_FE_MAXS) {
+    at(w, RV_FE_SHAPE, k, 0);
+    return rv_seterr(e, RV_EINVAL, "carbody: modes[%d].shape: expected 4 to %d samples, got %d",
                      k + 1, RV_FE_MAXS, md->ns);
+  }
+  snprintf(rear, sizeof rear, "lc = " G " m (the rear end)", lc);
   if (!(fabs(md->x[0]) <= END_TOL * lc))
-    return at(w, RV_FE_POS, k, 0), bad(e, k, "shape.x[1]", "0 (the front end)", md->x[0]);
-  if (!(fabs(md->x[md->ns - 1] - lc) <= END_TOL * lc))
-    return at(w, RV_FE_POS, k, md->ns - 1), rv_seterr(e, RV_EINVAL, "carbody: modes[%d].shape.x[%d]: expected lc = %g m (the "
-                     "rear end), got %g", k + 1, md->ns, lc, md->x[md->ns - 1]);
+    return at(w, RV_FE_POS, k, 0), bad_sample(e, k, "x", 0, "0 (the front end)", md->x[0]);
+  if (!(fabs(md->x[last] - lc) <= END_TOL * lc))
+    return at(w, RV_FE_POS, k, last), bad_sample(e, k, "x", last, rear, md->x[last]);
   for (int i = 0; i < md->ns; i++) {
     if (!rv_finite(md->x[i]) || (i > 0 && !(md->x[i] > md->x[i - 1])))
-      return at(w, RV_FE_POS, k, i), rv_seterr(e, RV_EINVAL, "carbody: modes[%d].shape.x[%d]: expected finite positions "
-                       "strictly ascending, got %g", k + 1, i + 1, md->x[i]);
+      return at(w, RV_FE_POS, k, i),
+             bad_sample(e, k, "x", i, "finite positions strictly ascending", md->x[i]);
     if (!rv_finite(md->X[i]))
-      return at(w, RV_FE_VAL, k, i), rv_seterr(e, RV_EINVAL, "carbody: modes[%d].shape.X[%d]: expected a finite "
-                       "number, got %g", k + 1, i + 1, md->X[i]);
+      return at(w, RV_FE_VAL, k, i), bad_sample(e, k, "X", i, "a finite number", md->X[i]);
     if (fabs(md->X[i]) > big) big = fabs(md->X[i]);
   }
-  if (!(big > 0)) return at(w, RV_FE_SHAPE, k, 0), bad(e, k, "shape.X", "a shape that is not 0 everywhere", 0);
+  if (!(big > 0))
+    return at(w, RV_FE_SHAPE, k, 0), bad(e, k, "shape.X", "a shape that is not 0 everywhere", 0);
   return RV_OK;
 }
 
@@ -47,9 +65,11 @@ rv_status rv_fe_check_at(const rv_fe *fe, double lc, rv_fe_where *where, rv_erro
   rv_fe_where none;
   rv_fe_where *w = where ? where : &none;
   at(w, RV_FE_NONE, 0, 0);
-  if (fe->n < 0 || fe->n > RV_NBEND_MAX)
-    return at(w, RV_FE_COUNT, 0, 0), rv_seterr(e, RV_EINVAL, "carbody: modes: expected 1 to %d modes, got %d",
+  if (fe->n < 0 || fe->n > RV_NBEND_MAX) {
+    at(w, RV_FE_COUNT, 0, 0);
+    return rv_seterr(e, RV_EINVAL, "carbody: modes: expected 1 to %d modes, got %d",
                      RV_NBEND_MAX, fe->n);
+  }
   for (int k = 0; k < fe->n; k++) {
     const rv_femode *md = &fe->mode[k];
     if (!(md->f > 0 && md->f <= 1000))

@@ -9,6 +9,7 @@
 */
 #include <errno.h>
 #include <fcntl.h>
+#include <locale.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -75,11 +76,15 @@ static const char *shown(reader *r, const cell *c) {
 
 /* A regular file only: a pipe or a terminal could keep a load waiting,
 ** and a vehicle file (hostile) may name one. */
+const char *rvl_notregular(const struct stat *st) {
+  if (S_ISDIR(st->st_mode)) return "it is a directory, not a file";
+  if (!S_ISREG(st->st_mode)) return "it is not a regular file (a device, a pipe or a socket)";
+  return NULL;
+}
+
 static void regular(reader *r, const struct stat *st) {
-  if (S_ISDIR(st->st_mode)) fail(r, 0, 0, "it is a directory, not a file");
-  if (!S_ISREG(st->st_mode))
-    fail(r, 0, 0, "it is not a regular file (a device, a pipe or a socket): a carbody file is "
-         "read from a file");
+  const char *why = rvl_notregular(st);
+  if (why) fail(r, 0, 0, "%s", why);
 }
 
 /* The file into buf (RVL_FEFILE_BYTES + 1 bytes); its length. */
@@ -143,7 +148,12 @@ static int decimal(const cell *c, double *v) {
   if (i != n || n >= NUMLEN) return 0;
   memcpy(buf, s, n);
   buf[n] = '\0';
-  *v = strtod(buf, NULL);
+  {     /* the file's '.' whatever the numeric locale (os.setlocale) says */
+    char *dot = strchr(buf, '.'), *end;
+    if (dot) *dot = localeconv()->decimal_point[0];
+    *v = strtod(buf, &end);
+    if (end != buf + n) return 0;
+  }
   return isfinite(*v) ? 1 : -1;
 }
 
@@ -292,8 +302,23 @@ void rvl_fefile_read(lua_State *L, const char *fn, int idx, double lc, rv_fe *fe
   lua_settop(L, top);
 }
 
-void rvl_fefile_register(lua_State *L, int limits) {
+/* core._notregular(path) -> nil, or why a file a stranger names may not be
+** read from it (vehicle.load: a FIFO would keep it waiting) */
+static int l_notregular(lua_State *L) {
+  struct stat st;
+  const char *path = luaL_checkstring(L, 1), *why;
+  if (stat(path, &st) != 0) return 0;         /* io.open says why */
+  why = rvl_notregular(&st);
+  if (why == NULL) return 0;
+  lua_pushstring(L, why);
+  return 1;
+}
+
+void rvl_fefile_register(lua_State *L, int module, int limits) {
+  module = lua_absindex(L, module);
   limits = lua_absindex(L, limits);
+  lua_pushcfunction(L, l_notregular);
+  lua_setfield(L, module, "_notregular");
   lua_pushinteger(L, RVL_FEFILE_BYTES); lua_setfield(L, limits, "fefile_bytes");
   lua_pushinteger(L, RVL_FEFILE_LINE);  lua_setfield(L, limits, "fefile_line");
   lua_pushinteger(L, RV_NBEND_MAX);     lua_setfield(L, limits, "fe_modes");

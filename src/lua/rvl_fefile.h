@@ -36,8 +36,15 @@
 ** (mode 2): ...". */
 void rvl_fefile_read(lua_State *L, const char *fn, int idx, double lc, rv_fe *fe);
 
+/* Why a file of this status may not be read as one a stranger hands us (a
+** folder; a device, pipe or socket, which could keep the read waiting), or
+** NULL for a regular file: the carbody file's rule and vehicle.load's. */
+struct stat;
+const char *rvl_notregular(const struct stat *st);
+
 /* Put the limits into the table at limits (core.limits): fefile_bytes,
-** fefile_line, fe_modes (RV_NBEND_MAX) and fe_samples (RV_FE_MAXS). */
-void rvl_fefile_register(lua_State *L, int limits);
+** fefile_line, fe_modes (RV_NBEND_MAX) and fe_samples (RV_FE_MAXS); and
+** core._notregular(path) into the module table at module. */
+void rvl_fefile_register(lua_State *L, int module, int limits);
 
 #endif

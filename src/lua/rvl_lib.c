@@ -382,7 +382,7 @@ int luaopen_railvib_core(lua_State *L) {
   lua_pushinteger(L, RVL_RECORDS_MAXCELLS); lua_setfield(L, -2, "record_cells");
   lua_pushinteger(L, RVL_SHARD_MAX);    lua_setfield(L, -2, "shards");
   rvl_vehfile_register(L, -2, -1);      /* _vehfile_run, its limits */
-  rvl_fefile_register(L, -1);           /* a carbody file's */
+  rvl_fefile_register(L, -2, -1);       /* a carbody file's, _notregular */
   lua_setfield(L, -2, "limits");
   return 1;
 }

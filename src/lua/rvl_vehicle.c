@@ -310,6 +310,7 @@ static void fromtable(lua_State *L, int idx, rv_params *p, const char *fn) {
     }
     lua_pop(L, 1);
   }
+  if (carbody) q.fe.n = 0;   /* the new modes replace the old: lc is checked against them */
   if (rvl_params_apply(&q, n, names, vals, &e) != RV_OK) rvl_coreerror(L, fn, &e);
   if (carbody) {                            /* a file's checked against lc at once */
     lua_getfield(L, idx, "carbody");

@@ -174,8 +174,11 @@ do
   local path = write("sub/car.vehicle.lua", 'kss = 7e5\ncarbody = "body.csv"\n')
   T.is(tostring(vehicle.load(path)), tostring(twoinline:copy{kss = 7e5}),
        "carbody = \"body.csv\" in a vehicle file: beside the file")
-  path = write("sub/abs.vehicle.lua", 'carbody = "' .. dir .. '/two.csv"\n')
-  T.is(tostring(vehicle.load(path)), tostring(twoinline), "an absolute path as given")
+  path = write("sub/below.vehicle.lua", 'carbody = "sub/../two.csv"\n')
+  T.err(function() vehicle.load(path) end, "no '..'", "a path out of the file's folder: refused")
+  path = write("nested.vehicle.lua", 'carbody = "sub/two.csv"\n')
+  write("sub/two.csv", csv(two))
+  T.is(tostring(vehicle.load(path)), tostring(twoinline), "a folder below the file's")
   path = write("sub/bad.vehicle.lua", 'kss = 7e5\ncarbody = "missing.csv"\n')
   T.err(function() vehicle.load(path) end,
         {"vehicle.load: '" .. path .. "' line 2: carbody file '" .. dir .. "/sub/missing.csv': cannot read it"},
@@ -201,4 +204,61 @@ loaderr("big.vehicle.lua", "local t = {} for i = 1, 60000 do t[i] = 0 end\n"
         "2: its values take more than 4 MiB copied out: not a vehicle file", "a carbody too big to copy out: the sandbox's bound")
 loaderr("lc.vehicle.lua", "lc = 20\ncarbody = {modes = {" .. good .. "}}\n",
         "2: carbody: modes[1].shape.x[4]: expected lc = 20 m (the rear end), got 26.4", "samples past lc")
+
+-- review fixes: lc and the carbody changed together; the path a vehicle file
+-- may name; a folder or a FIFO as a vehicle file; -0 and odd doubles exact;
+-- messages that tell a number past a limit from the limit
+do
+  local for20 = "carbody = {modes = {{f = 8, zeta = 0.02, mass = 17000, shape = {x = {0, 5, 15, 20}, X = {1, 0, 0, 1}}}}}"
+  local w = vehicle{carbody = {modes = {mode}}}
+  local m20 = load("return " .. for20:gsub("^carbody = ", ""))()
+  local ok, got = pcall(w.set, w, {lc = 20, ac = 7, carbody = m20})
+  T.ok(ok and w.lc == 20 and w.carbody.modes[1].shape.x[4] == 20, "v:set{lc =, carbody =} together", got)
+  ok, got = pcall(vehicle{carbody = {modes = {mode}}}.copy, vehicle{carbody = {modes = {mode}}},
+                  {lc = 20, ac = 7, carbody = {}})
+  T.ok(ok and got.lc == 20 and got.carbody == nil, "v:copy{lc =, carbody = {}}: the beam again", got)
+  loaderr("abs.vehicle.lua", "carbody = '/etc/passwd'\n",
+          "1: parameter 'carbody': a vehicle file names a carbody file beside it or in a folder below it",
+          "an absolute carbody path from a vehicle file")
+  loaderr("up.vehicle.lua", "carbody = 'sub/../../x.csv'\n", "no '..'", "'..' in it")
+  T.err(function() vehicle.load(dir) end, {"vehicle.load: cannot read '", "it is a directory, not a file"},
+        "vehicle.load of a folder")
+  if os.execute("command -v mkfifo >/dev/null 2>&1 && mkfifo '" .. dir .. "/vfifo'") then
+    T.err(function() vehicle.load(dir .. "/vfifo") end, "it is not a regular file", "vehicle.load of a FIFO")
+  else
+    T.skip("no mkfifo")
+  end
+  local z = {}
+  for i = 1, #X do z[i] = X[i] end
+  z[2], z[3] = -0.0, 1 / 3
+  local odd = vehicle{hc = -0.0, kss = 2^-1074 * 3 + 7e5, carbody = {modes = {{f = mode.f, zeta = mode.zeta,
+    mass = mode.mass, shape = {x = x, X = z}}}}}
+  local path = dir .. "/odd.vehicle.lua"
+  odd:save(path)
+  local back = vehicle.load(path)
+  T.is(tostring(back), tostring(odd), "-0 and 1/3 in a saved vehicle read back exactly")
+  T.ok(1 / back.carbody.modes[1].shape.X[2] < 0, "X = -0 keeps its sign")
+  refused("near.csv", "f,8\nzeta,0.02\nmass,17000\nx,b\n0,1\n8.8,0\n17.6,0\n26.40001,1\n",
+          "expected lc = 26.4 m (the rear end), got 26.40001", "a number past a limit prints as itself")
+end
+
+-- under a decimal-comma numeric locale (os.setlocale) a carbody file and a
+-- saved vehicle still read and write '.': a locale built for the test
+do
+  local loc = dir .. "/loc"
+  if os.execute("command -v localedef >/dev/null 2>&1 && mkdir -p '" .. loc .. "' && localedef -i de_DE "
+                .. "-f UTF-8 '" .. loc .. "/de_DE.UTF-8' >/dev/null 2>&1") then
+    local f = write("l.csv", "f,8.5\nzeta,0.02\nmass,17000.5\nx,b\n0,1.5\n8.8,0.25\n17.6,-0.75\n26.4,1\n")
+    local code = "assert(os.setlocale('de_DE.UTF-8', 'numeric')); local v = vehicle{hc = 1.25, carbody = '"
+      .. f .. "'}; local m = v.carbody.modes[1]; v:save('" .. dir .. "/l.vehicle.lua'); "
+      .. "print(m.f == 8.5, m.mass == 17000.5, m.shape.X[2] == 0.25, vehicle.load('" .. dir
+      .. "/l.vehicle.lua').hc == 1.25)"
+    local prog = (os.getenv("RAILVIB_BUILD") or "build") .. "/railvib"
+    local out = io.popen("LOCPATH='" .. loc .. "' RAILVIB_LUADIR='" .. (os.getenv("RAILVIB_LUADIR") or "lua")
+                         .. "' '" .. prog .. "' -e \"" .. code .. "\" 2>&1"):read("a")
+    T.is(out, "true\ttrue\ttrue\ttrue\n", "a decimal-comma locale: the file's numbers and v:save's exact")
+  else
+    T.skip("no localedef or de_DE source to build a decimal-comma locale")
+  end
+end
 os.execute("rm -rf '" .. dir .. "'")
