@@ -4,12 +4,16 @@
 */
 #include "rv_bush.h"
 
-void rv_bush_dyn(const rv_model *m, double omega, double complex kr[2]) {
+void rv_bush_dyn_s(const rv_model *m, double complex s, double complex kr[2]) {
   for (int k = 0; k < m->nbush; k++) {
     const rv_bogie *b = &m->bg[m->bushb[k]];
-    double complex kc = b->ktr + I * omega * b->ctr;
+    double complex kc = b->ktr + s * b->ctr;
     kr[k] = 2 * b->kb * kc / (b->kb + kc);
   }
+}
+
+void rv_bush_dyn(const rv_model *m, double omega, double complex kr[2]) {
+  rv_bush_dyn_s(m, I * omega, kr);
 }
 
 /* The rod's stretch d = a.q, for node k. */

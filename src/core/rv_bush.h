@@ -18,6 +18,8 @@
 /* Each first-order rod's dynamic stiffness at omega, both sides (2x the
 ** above), into kr[0 .. m->nbush - 1]. */
 void rv_bush_dyn(const rv_model *m, double omega, double complex kr[2]);
+/* The same at a complex frequency s (a pole: rv_poles.c); s = i omega above. */
+void rv_bush_dyn_s(const rv_model *m, double complex s, double complex kr[2]);
 
 /* The first-order form d/dt [q; v; u] = A [q; v; u] of a model with
 ** m->nbush nodes, into A (row-major, dim = 2 m->n + m->nbush square, zeroed

@@ -11,7 +11,7 @@
 ** keeps the modes whose carbody share of kinetic energy is not 0 up to
 ** rounding, as rv_modes_compute's shares would say.  Eigenvalues alone
 ** tell that for most vehicles (may_miss_body); the shapes are solved only
-** for a pole near a satellite's own root, or with bushed rods.
+** for a pole near a satellite's own root.
 */
 #include <math.h>
 #include <stdlib.h>
@@ -59,18 +59,27 @@ static int by_abs(const void *a, const void *b) {
 /* Whether a mode at s might leave the carbody still.  One that does moves
 ** the satellites alone (the bogies' coordinates, the items), and they
 ** couple to each other only through the carbody (rv_frf.c: their block of
-** the dynamic stiffness is diagonal), so s is then a root of one of their
-** own d_i(s) = k_ii + s c_ii + s^2 m_i.  Anywhere else the carbody moves;
-** near a root it may move too little, and the shapes must say. */
+** the dynamic stiffness is diagonal, a bushed rod's a a^T too, a rod
+** acting on one bogie's pitch), so s is then a root of one of their own
+** d_i(s) = k_ii + s c_ii + s^2 m_i (+ the bushed rod's kr(s) a_i^2).
+** Anywhere else the carbody moves; near a root it may move too little,
+** and the shapes must say. */
 static int may_miss_body(const rv_model *m, const int *keep, int nq, double complex s) {
+  double complex kr[2];
+  rv_bush_dyn_s(m, s, kr);
   for (int k = 0; k < nq; k++) {
     int i = keep[k];
     double complex d;
+    double scale;
     if (i < RV_NCB(m)) continue;
     d = m->K[i][i] + s * m->C[i][i] + s * s * m->M[i];
-    if (cabs(d) <= NEAR_ROOT * (fabs(m->K[i][i]) + cabs(s) * fabs(m->C[i][i]) +
-                                cabs(s) * cabs(s) * m->M[i]))
-      return 1;
+    scale = fabs(m->K[i][i]) + cabs(s) * fabs(m->C[i][i]) + cabs(s) * cabs(s) * m->M[i];
+    for (int b = 0; b < m->nbush; b++) {
+      double aa = m->rod[b][i] * m->rod[b][i];
+      d += kr[b] * aa;
+      scale += cabs(kr[b]) * aa;
+    }
+    if (cabs(d) <= NEAR_ROOT * scale) return 1;
   }
   return 0;
 }
@@ -151,9 +160,7 @@ done:
 rv_status rv_poles_body(const rv_model *m, double complex *s, int *n, rv_error *e) {
   int keep[2 * RV_NDOF_MAX + 2], nq, nk = kept(m, keep, &nq), missed = 1;
   rv_status st = RV_OK;
-  /* a bushed rod's node makes the satellites' own equations first order:
-  ** the shapes decide there */
-  if (m->nbush == 0) st = solve(m, keep, nk, nq, 0, s, n, &missed, e);
+  st = solve(m, keep, nk, nq, 0, s, n, &missed, e);
   if (st == RV_OK && missed) st = solve(m, keep, nk, nq, 1, s, n, &missed, e);
   if (st == RV_OK) qsort(s, (size_t)*n, sizeof *s, by_abs);
   return st;

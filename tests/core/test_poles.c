@@ -62,6 +62,9 @@ static void poles_are_the_body_modes(void **state) {
   same_as_modes(&p, "rigid carbody, damped rod");
   p.rodcase = RV_CASE_UNDAMPED;
   same_as_modes(&p, "rigid carbody, undamped rod");
+  p.rodcase = RV_CASE_DAMPED;
+  p.kbush = p.kbush2 = 2e7;
+  same_as_modes(&p, "rigid carbody, bushed damped rods (first order)");
   /* two like items at one place: moving against each other, they leave
   ** the carbody still */
   rv_params_default(&p);
