@@ -43,19 +43,10 @@ function M.limits_text()
              L.steps, L.seconds)
 end
 
--- The shortest decimal that reads back as x (at most 17 digits: exact),
--- with a '.' whatever the numeric locale (os.setlocale) writes; -0 as -0.0
--- (Lua reads -0 as the integer 0).
-local function exact(x)
-  if x == 0 and 1 / x < 0 then return "-0.0" end
-  if x == math.floor(x) and math.abs(x) < 2^53 then return fmt("%d", x) end
-  local point = fmt("%.1f", 0.5):sub(2, 2)     -- the locale's decimal point
-  for digits = 15, 17 do
-    local s = fmt("%." .. digits .. "g", x)
-    if point ~= "." then s = s:gsub("%" .. point, ".") end
-    if tonumber(s) == x or digits == 17 then return s end
-  end
-end
+-- The shortest decimal that reads back as x, with a '.' in any numeric
+-- locale and -0 as -0.0: the binding's one exact writer (core._exact), as
+-- print(v) and the CSVs write numbers.
+local exact = core._exact
 M.exact = exact
 
 local function quotecases()

@@ -85,6 +85,14 @@ static int l_printable(lua_State *L) {
   return 1;
 }
 
+/* core._exact(x) -> the shortest text that reads back as x (rvl_fmtexact) */
+static int l_exact(lua_State *L) {
+  char num[40];
+  rvl_fmtexact(num, sizeof num, luaL_checknumber(L, 1));
+  lua_pushstring(L, num);
+  return 1;
+}
+
 /* core._nearmiss(name, list) -> the string of list nearest to name (a
 ** likely typo), or nil: the binding's one measure of a near miss, for the
 ** Lua side's suggestions */
@@ -305,7 +313,7 @@ int luaopen_railvib_core(lua_State *L) {
     {"hab", rvl_filter_hab}, {"track_psd", rvl_track_psd}, {"comfort", rvl_comfort}, {"shape", rvl_shape},
     {"paraminfo", l_paraminfo}, {"paraminfo_all", l_paraminfo_all}, {"_settypes", l_settypes},
     {"_interrupted", l_interrupted}, {"_describe", l_describe}, {"_printable", l_printable}, {"sleep", l_sleep}, {"_fft", l_fft},
-    {"_nearmiss", l_nearmiss}, {"_vehicle_call", l_vehicle_call}, {"_cachebytes", l_cachebytes}, {"_grid", l_grid}, {"termsize", l_termsize}, {"isatty", l_isatty}, {"_setprogress", rvl_setprogress}, {"_clock", rvl_clock}, {"_keeppartial", l_keeppartial}, {"_partial", l_partial},
+    {"_nearmiss", l_nearmiss}, {"_exact", l_exact}, {"_vehicle_call", l_vehicle_call}, {"_cachebytes", l_cachebytes}, {"_grid", l_grid}, {"termsize", l_termsize}, {"isatty", l_isatty}, {"_setprogress", rvl_setprogress}, {"_clock", rvl_clock}, {"_keeppartial", l_keeppartial}, {"_partial", l_partial},
     {"_checkopts", l_checkopts}, {"_cframe", l_cframe},
     {NULL, NULL}
   };

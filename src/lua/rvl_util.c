@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <ctype.h>
+#include <locale.h>
 #include <lua.h>
 #include <lauxlib.h>
 #include "rvl.h"
@@ -22,12 +23,17 @@ void rvl_fmtnum(char *buf, size_t size, double v) {
 }
 
 void rvl_fmtexact(char *buf, size_t size, double v) {
+  char *point;
   if (!isfinite(v)) { rvl_fmtnum(buf, size, v); return; }
+  if (v == 0 && signbit(v)) { snprintf(buf, size, "-0.0"); return; }   /* Lua reads -0 as 0 */
   if (v == floor(v) && fabs(v) < 1e15) { snprintf(buf, size, "%.0f", v); return; }
   for (int prec = 6; prec <= 17; prec++) {
     snprintf(buf, size, "%.*g", prec, v);
-    if (strtod(buf, NULL) == v) return;
+    if (strtod(buf, NULL) == v) break;       /* both in the locale's decimal point */
   }
+  /* Lua text and CSVs take a '.', whatever the numeric locale (os.setlocale) */
+  point = strchr(buf, localeconv()->decimal_point[0]);
+  if (point) *point = '.';
 }
 
 const char *rvl_pushnum(lua_State *L, double v) {

@@ -17,7 +17,9 @@
 
 /* Format a number the way Lua prints it (nan, inf, -inf included). */
 void rvl_fmtnum(char *buf, size_t size, double v);
-/* Format a number so that it reads back exactly, as short as possible. */
+/* Format a number so that it reads back exactly, as short as possible, as
+** Lua text and CSV cells read it: a '.' in any numeric locale, -0 as -0.0
+** (core._exact: vehicle files too). */
 void rvl_fmtexact(char *buf, size_t size, double v);
 
 /* Push v formatted as Lua prints numbers; returns the string. */

@@ -238,6 +238,8 @@ do
   local back = vehicle.load(path)
   T.is(tostring(back), tostring(odd), "-0 and 1/3 in a saved vehicle read back exactly")
   T.ok(1 / back.carbody.modes[1].shape.X[2] < 0, "X = -0 keeps its sign")
+  local again = load("return " .. tostring(vehicle{hc = -0.0}), "=text", "t", {vehicle = vehicle})()
+  T.ok(1 / again.hc < 0, "print(v)'s text builds hc = -0 again (the one exact writer, core._exact)")
   refused("near.csv", "f,8\nzeta,0.02\nmass,17000\nx,b\n0,1\n8.8,0\n17.6,0\n26.40001,1\n",
           "expected lc = 26.4 m (the rear end), got 26.40001", "a number past a limit prints as itself")
 end
